@@ -104,6 +104,7 @@ def _enter_flare(w, t_s, cause, alpha_rad, from_state) -> None:
         lateral.align(w)
     m.t_flare_s = t_s
     m.theta_ref_rad = s.theta_rad if from_state else math.nan
+    m.hdot_ref_fps = s.hdot_fps if from_state else math.nan
     prev = m.elevator_prev_deg
     m.elevator_ref_deg = prev if prev == prev else ap.trim_elevator_deg
     m.dtheta_rad = 0.0
@@ -141,6 +142,7 @@ def reset(w) -> None:
     m.de2_deg = 0.0
     m.dthrottle = 0.0
     m.theta_ref_rad = 0.0
+    m.hdot_ref_fps = math.nan
     m.elevator_ref_deg = ap.trim_elevator_deg
     m.dtheta_rad = 0.0
     m.sink_err_prev = math.nan
@@ -246,6 +248,8 @@ def _flare_sink(w):
     e = hdot_cmd - s.hdot_fps
     if m.theta_ref_rad != m.theta_ref_rad:
         m.theta_ref_rad = s.theta_rad          # a run that starts in the flare
+    if m.hdot_ref_fps != m.hdot_ref_fps:
+        m.hdot_ref_fps = s.hdot_fps
     dt = ap.lateral_dt_s
     if m.sink_err_prev == m.sink_err_prev:
         raw = (e - m.sink_err_prev) / dt
@@ -253,8 +257,12 @@ def _flare_sink(w):
     m.sink_err_prev = e
     m.dtheta_rad = -math.radians(controllers.output(w.ctl[C_FLARE_DEV], e, m.sink_errdot))
     floor = min(ap.flare_pitch_min_rad, m.theta_ref_rad + FLARE_FLOOR_RATE_RPS * tf_s)
-    m.theta_cmd_rad = min(ap.flare_pitch_max_rad, max(floor, m.theta_ref_rad + m.dtheta_rad))
     m.gamma_cmd_rad = math.asin(max(-1.0, min(1.0, hdot_cmd / s.vt_fps)))
+    ff = 0.0
+    if ap.flare_feedforward != 0.0:
+        ff = m.gamma_cmd_rad - math.asin(max(-1.0, min(1.0, m.hdot_ref_fps / s.vt_fps)))
+    m.theta_cmd_rad = min(ap.flare_pitch_max_rad,
+                          max(floor, m.theta_ref_rad + m.dtheta_rad + ff))
     m.de1_deg = controllers.output(w.ctl[C_FLARE_PITCH], m.theta_cmd_rad - s.theta_rad,
                                    -s.q_rps)
     m.de2_deg = m.elevator_ref_deg - ap.trim_elevator_deg

@@ -104,6 +104,8 @@ AUTOPILOT = _dtype((
     ("flare_pitch_min_rad", F8, "sink-rate flare: the attitude command's floor [rad] (-inf: "
      "none)"),
     ("flare_pitch_max_rad", F8, "its ceiling [rad] (inf: none)"),
+    ("flare_feedforward", F8, "sink-rate flare: the attitude command carries the law's "
+     "path-angle change since entry (0/1)"),
     ("retard_height_ft", F8, "the throttle retards to idle from this wheel height [ft] "
      "(-1: never)"),
     ("retard_s", F8, "over this time [s]"),
@@ -150,6 +152,8 @@ AUTOPILOT_MEMORY = _dtype((
     ("lateral_on_ground", F8, "the lateral autopilot is in its ground mode (0/1)"),
     ("theta_ref_rad", F8, "sink-rate flare: the attitude at flare entry [rad]"),
     ("elevator_ref_deg", F8, "sink-rate flare: the elevator command at flare entry [deg]"),
+    ("hdot_ref_fps", F8, "sink-rate flare: the climb rate at flare entry [ft/s]; NaN: not "
+     "yet (a run that starts in the flare takes its first frame's)"),
     ("dtheta_rad", F8, "sink-rate flare: the path loop's attitude increment [rad]"),
     ("sink_err_prev", F8, "sink-rate flare: last frame's sink-rate error [ft/s]; NaN: none"),
     ("sink_errdot", F8, "sink-rate flare: its filtered rate [ft/s^2]"),

@@ -98,6 +98,11 @@ class FlareConfig(_Strict):
     pitch_max_deg: Annotated[float, Field(ge=-20.0, le=30.0)] | None = Field(
         None, description="law sink_rate: its ceiling [deg] (short of a tail strike); "
         "default none")
+    feedforward: bool = Field(
+        False, description="law sink_rate: the attitude command also carries the change of "
+        "the law's path angle since entry, asin(h_dot_cmd / V) - asin(h_dot_entry / V), the "
+        "attitude the flare needs at constant alpha; the path loop then corrects only what "
+        "the lag and the air leave (zero at entry: bumpless; beyond the paper)")
     retard_height_ft: Annotated[float, Field(ge=0.0, le=500.0)] | None = Field(
         None, description="the throttle retards to idle from this wheel height [ft] (the "
         "velocity FLC then stops); default: the velocity FLC flies to touchdown (the "

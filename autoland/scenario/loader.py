@@ -43,8 +43,8 @@ def _line_for(loc: tuple, lines: dict, path: str) -> tuple[str, int | None]:
 
 
 # units by key suffix, for the bound in a message
-_UNITS = (("_fps", "ft/s"), ("_rps", "rad/s"), ("_ft", "ft"), ("_rad", "rad"), ("_deg", "deg"),
-          ("_kt", "kt"), ("_s", "s"))
+_UNITS = (("_fps", "ft/s"), ("_rps", "rad/s"), ("_deg_s", "deg/s"), ("_dps", "deg/s"),
+          ("_ft", "ft"), ("_rad", "rad"), ("_deg", "deg"), ("_kt", "kt"), ("_s", "s"))
 _BOUNDS = {"greater_than_equal": ("ge", "greater than or equal to"),
            "greater_than": ("gt", "greater than"),
            "less_than_equal": ("le", "less than or equal to"), "less_than": ("lt", "less than")}

@@ -189,6 +189,7 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         and fl.pitch_min_deg is not None else -math.inf,
         "flare_pitch_max_rad": math.radians(fl.pitch_max_deg) if fl is not None
         and fl.pitch_max_deg is not None else math.inf,
+        "flare_feedforward": fl is not None and fl.feedforward,
         "retard_height_ft": fl.retard_height_ft if fl is not None
         and fl.retard_height_ft is not None else -1.0,
         "retard_s": fl.retard_s if fl is not None else 0.0,

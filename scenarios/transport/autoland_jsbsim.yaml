@@ -6,7 +6,9 @@
 #   - the glide path as a cascade: the deviation FLC (a fuzzy PD+I) commands a pitch-attitude
 #     increment that the pitch FLC holds, gain-programmed down below 200 ft;
 #   - a sink-rate flare: the flare's path FLC turns -(h + aim)/tau - h_dot into an attitude
-#     increment about the attitude at entry, held about the elevator at entry (bumpless);
+#     increment about the attitude at entry, held about the elevator at entry (bumpless),
+#     to which the law's own path-angle change since entry is fed forward; its law (tau
+#     4.5 s, aiming 6.75 ft below the runway: 1.5 ft/s at touchdown) starts at about 40 ft,
 #     an early entry when the sink reaches the law's rate at the height; the throttle
 #     retarded to idle from 35 ft; the elevator command slewed within the servo's rate;
 #   - the lateral autopilot: aileron on bank (PD+I), rudder on sideslip (a crab on the
@@ -37,7 +39,7 @@ initial:
   h_ft: 1500.0
 guidance:
   gamma_d_rad: -0.045
-  flare: {height_ft: 20.03, tau_s: 6.482, aim_ft: 1.762, law: sink_rate, early_entry_max_ft: 181.3, retard_height_ft: 35.42, retard_s: 7.744, retard_floor_kt: 5.0, pitch_max_deg: 8.0}
+  flare: {height_ft: 20.03, tau_s: 4.5, aim_ft: 6.75, law: sink_rate, feedforward: true, early_entry_max_ft: 181.3, retard_height_ft: 35.42, retard_s: 7.744, retard_floor_kt: 5.0, pitch_max_deg: 8.0}
   rollout: {brake: 0.5, stop_speed_kt: 5.0, elevator: fade, track_gain: 3.0, lateral_from: main_gear}
 autopilot:
   levels: 21
