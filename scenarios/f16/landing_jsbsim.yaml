@@ -4,8 +4,9 @@
 # envelope autoland"):
 #   - the glide path as a cascade: the deviation FLC (a fuzzy PD+I, so no steady offset)
 #     commands a pitch-attitude increment that the pitch FLC holds, gain-programmed down
-#     below 200 ft; one scaling stage each (the paper's two-stage glide FLCs are
-#     glide_jsbsim.yaml's, the paper's case);
+#     below 100 ft (from 200 ft, a steady 10-kt headwind's shear left 5.5 ft of deviation
+#     at 40 ft, 25 kt 9.7 ft; from 100 ft 0.8 and 2.2); one scaling stage each (the paper's
+#     two-stage glide FLCs are glide_jsbsim.yaml's, the paper's case);
 #   - a sink-rate flare from 40 ft (earlier, up to 120 ft, when the sink already reaches the
 #     law's rate), about the trim attitude, the attitude held below the 16.2-deg tail strike
 #     (14 deg), the throttle retarded to idle from 30 ft over 4 s, the elevator command slewed
@@ -53,7 +54,7 @@ autopilot:
   levels: 21
   vt_cmd_fps: 250.0
   path_loop: attitude
-  path_gain_height_ft: 200.0
+  path_gain_height_ft: 100.0
   elevator_rate_max_dps: 54.0
   flare_alpha_ref: trim
   glide:
