@@ -252,16 +252,25 @@ def campaign_statistics(records, specs) -> list[SideStats]:
 
 
 @dataclass(frozen=True)
-class NoTouchdown:
-    """Members that never touched down: ``count`` of ``runs``."""
+class MemberCount:
+    """``count`` of a campaign's ``runs`` members."""
 
     runs: int
     count: int
 
     @property
+    def fraction(self) -> float | None:
+        """``count / runs``; None without runs."""
+        return self.count / self.runs if self.runs else None
+
+
+class NoTouchdown(MemberCount):
+    """Members that never touched down."""
+
+    @property
     def p_observed(self) -> float | None:
         """The observed fraction."""
-        return self.count / self.runs if self.runs else None
+        return self.fraction
 
     def to_dict(self) -> dict:
         """JSON-ready form."""
@@ -281,18 +290,14 @@ def no_touchdown(records) -> NoTouchdown:
 PAPER_SINK_TARGET_FPS = 2.0   # Nho & Agarwal's touchdown target: sink rate below 2 ft/s
 
 
-@dataclass(frozen=True)
-class PaperTarget:
+class PaperTarget(MemberCount):
     """How many of a campaign's members touched down with a sink rate below the paper's
     target (:data:`PAPER_SINK_TARGET_FPS`); a member that never touched down does not."""
-
-    runs: int
-    count: int
 
     @property
     def share(self) -> float | None:
         """The fraction of the members that meet it."""
-        return self.count / self.runs if self.runs else None
+        return self.fraction
 
     def to_dict(self) -> dict:
         """JSON-ready form."""
@@ -321,7 +326,8 @@ def statistics_data(records, specs) -> dict:
     }
 
 
-__all__ = ["COUNT_NOTE", "COUNT_QUANTITIES", "is_count", "MIN_EXCEEDANCES", "NoTouchdown",
+__all__ = ["COUNT_NOTE", "COUNT_QUANTITIES", "is_count", "MIN_EXCEEDANCES", "MemberCount",
+           "NoTouchdown",
            "judges_touchdown", "no_touchdown", "PAPER_SINK_TARGET_FPS", "PaperTarget",
            "paper_target",
            "statistics_data", "MIN_RUNS", "PERCENTILES", "SideStats", "TAIL_QUANTILE",

@@ -20,7 +20,7 @@ def derived_pid_section(sc: Scenario, digits: int = 4, ki: float = 0.0) -> dict:
     def one(cfg) -> dict:
         s = cfg.schedule()
         g = pid_from_flc(FuzzyPD(s.s1_e, s.s1_edot, cfg.su, levels=ap.levels, rules=rules), s)
-        k_i = -cfg.ki if getattr(cfg, "ki", 0.0) else ki
+        k_i = -cfg.ki if cfg.ki else ki
         gains = {"kp": g.du_de, "ki": k_i, "kd": g.du_dedot, "u_max": g.u_max}
         return {k: float(f"{v:.{digits}g}") for k, v in gains.items()}
 
