@@ -104,6 +104,8 @@ AUTOPILOT = _dtype((
     ("flare_pitch_min_rad", F8, "sink-rate flare: the attitude command's floor [rad] (-inf: "
      "none)"),
     ("flare_pitch_max_rad", F8, "its ceiling [rad] (inf: none)"),
+    ("flare_hold_height_ft", F8, "sink-rate flare: below this wheel height the attitude "
+     "command rises no more [ft] (-1: never)"),
     ("flare_feedforward", F8, "sink-rate flare: the attitude command carries the law's "
      "path-angle change since entry (0/1)"),
     ("retard_height_ft", F8, "the throttle retards to idle from this wheel height [ft] "
@@ -119,6 +121,9 @@ AUTOPILOT = _dtype((
     ("bank_limit_height_ft", F8, "below this wheel height the bank command is limited to "
      "bank_limit_rad [ft] (-1: never)"),
     ("bank_limit_rad", F8, "that limit [rad]"),
+    ("bank_taper_height_ft", F8, "below this wheel height the limit falls in proportion to "
+     "the height [ft] (-1: no taper)"),
+    ("bank_limit_ground_rad", F8, "to this at the runway [rad]"),
     ("decrab_sideslip_max_rad", F8, "the decrab slips at most this much [rad] (inf: it aligns "
      "the heading whatever the sideslip)"),
 ))

@@ -91,6 +91,12 @@ class LateralConfig(_Strict):
         "to bank_limit_deg (a wing tip near the runway); default: no limit")
     bank_limit_deg: Annotated[float, Field(gt=0.0, le=45.0)] = Field(
         5.0, description="that limit [deg]")
+    bank_taper_height_ft: Annotated[float, Field(gt=0.0, le=1000.0)] | None = Field(
+        None, description="below this wheel height the bank limit falls in proportion to the "
+        "height, to bank_limit_ground_deg at the runway (the wings come level for the "
+        "touchdown while the localizer still steers); default: no taper")
+    bank_limit_ground_deg: Annotated[float, Field(gt=0.0, le=45.0)] = Field(
+        1.0, description="the tapered limit at the runway [deg]")
     decrab_sideslip_max_deg: Annotated[float, Field(gt=0.0, le=20.0)] | None = Field(
         None, description="the decrab slips toward the runway heading as far as this "
         "sideslip [deg], the crab left over landing with the wheels (a real autoland's "

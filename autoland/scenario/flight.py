@@ -54,7 +54,7 @@ class RolloutConfig(_Strict):
         "hold", description="on the rollout the pitch FLC holds the derotation's attitude "
         "(hold) or its elevator fades out over the hand-over time, the nose on its wheel "
         "(fade)")
-    derotation_deg_s: Annotated[float, Field(gt=0.0, le=20.0)] | None = Field(
+    derotation_deg_s: Annotated[float, Field(gt=0.0, le=60.0)] | None = Field(
         None, description="from main-gear contact the pitch command falls at this rate "
         "[deg/s] to the nose wheel (default: 1.43, the paper's structure)")
     lateral_from: Literal["nose_gear", "main_gear"] = Field(
@@ -95,6 +95,10 @@ class FlareConfig(_Strict):
         None, description="law sink_rate: the attitude command's floor [deg], reached from "
         "the entry attitude at 2 deg/s (a balloon is not answered by pushing the nose down; "
         "the mains first); default none")
+    hold_height_ft: Annotated[float, Field(gt=0.0, le=20.0)] | None = Field(
+        None, description="law sink_rate: below this wheel height the attitude command "
+        "rises no more, so the wheels meet the runway without a pitch rate that raises the "
+        "lift as they do; default: it rises to the touchdown")
     pitch_max_deg: Annotated[float, Field(ge=-20.0, le=30.0)] | None = Field(
         None, description="law sink_rate: its ceiling [deg] (short of a tail strike); "
         "default none")

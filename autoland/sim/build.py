@@ -190,6 +190,8 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         "flare_pitch_max_rad": math.radians(fl.pitch_max_deg) if fl is not None
         and fl.pitch_max_deg is not None else math.inf,
         "flare_feedforward": fl is not None and fl.feedforward,
+        "flare_hold_height_ft": fl.hold_height_ft if fl is not None
+        and fl.hold_height_ft is not None else -1.0,
         "retard_height_ft": fl.retard_height_ft if fl is not None
         and fl.retard_height_ft is not None else -1.0,
         "retard_s": fl.retard_s if fl is not None else 0.0,
@@ -202,6 +204,10 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         "bank_limit_height_ft": lat.bank_limit_height_ft if lat is not None
         and lat.bank_limit_height_ft is not None else -1.0,
         "bank_limit_rad": math.radians(lat.bank_limit_deg) if lat is not None else 0.0,
+        "bank_taper_height_ft": lat.bank_taper_height_ft if lat is not None
+        and lat.bank_taper_height_ft is not None else -1.0,
+        "bank_limit_ground_rad": math.radians(lat.bank_limit_ground_deg)
+        if lat is not None else 0.0,
         "decrab_sideslip_max_rad": math.radians(lat.decrab_sideslip_max_deg)
         if lat is not None and lat.decrab_sideslip_max_deg is not None else math.inf,
         "rollout_elevator_fade": ro is not None and ro.elevator == "fade",

@@ -6,13 +6,40 @@
 # runway or across it (up to 15 kt either way) or a downdraft (up to 8 kt), at a height
 # from 10 to 200 ft, rising over 1-3 s; the cg over its declared envelope and the mass
 # +/-10 % (aircraft/f16/envelope.yaml); a glide slope of 2.5-3.25 deg; a runway 0-5,000 ft
-# above sea level (the approach at 148 KCAS, 250 ft/s at sea level); a start up to 300 ft
-# below or above the path and up to 200 ft beside it, wings level on the runway heading.
-# Judged by the fighter class's landing specs.
+# above sea level (the speeds are KCAS); a start up to 300 ft below or above the path and
+# up to 200 ft beside it, wings level on the runway heading. Judged by the fighter class's
+# landing specs.
+# The envelope's approach is flown at 158 KCAS, 10 kt over the paper's 250 ft/s (148 KCAS at
+# sea level): the gust additive a crew flies in turbulence, which leaves the flare 2 deg of
+# alpha below the 14-deg attitude ceiling to answer a lost gust with; the throttle retards
+# from 50 ft (over 4 s, as before; it was from 30 ft) so the additive is bled in the flare;
+# below 5 ft the flare's attitude command rises no more (hold_height_ft), so the wheels meet
+# the runway without the pitch rate that raised the lift as they did: of the 200 trial
+# members below, 14 bounced without it, 11 of them touching down pitching up at over
+# 1 deg/s (10 of 25 clean ones); with it 4 (at 2 ft 9, at 8 ft 2 but 12 over 10 ft/s against
+# 5, at 12 ft 34).
+# At the paper's 250 ft/s the flare needs its last feet: landing_mc.yaml (its own 5-ft/s
+# sink spec) with the hold passed 689 of 1000 against 816 (sink over 5 ft/s 72 -> 299,
+# bounces 116 -> 12), so the hold belongs to this faster approach, not to landing_jsbsim.yaml.
+# From 50 ft the bank limit falls with the height to 1 deg at the runway (bank_taper_height_ft)
+# so the wings come level for the touchdown: 5 of the 200 trial members touched down over
+# 5 deg of bank without it, 1 with. It is the campaign's too: in a steady 15-kt crosswind it
+# leaves landing_jsbsim.yaml 11.5-12.8 ft beside the centreline at touchdown, outside that
+# scenario's own 10 ft (the fighter class allows 27).
+# Chosen on 200 members of seed 1616: at 148 KCAS with the retard from 30 ft and the
+# derotation at 20 deg/s 167 pass (12 land over 10 ft/s, 17 bounce); at 158 KCAS 167 (3 and
+# 24); with the bank taper and the 40-deg/s derotation 173; the retard from 50 ft 181 (5 and
+# 14; from 70 ft 173, 13 hard; over 6 s 174; at 153 or 163 KCAS 171 and 166); with the
+# flare's attitude held below 5 ft 191 (5 and 4).
 extends: landing_jsbsim.yaml
 name: F-16 autoland, certification-style campaign
-initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 148.0, phi_rad: 0.0, psi_rad: 0.0}
-autopilot: {speed_kcas: 148.0, vt_cmd_fps: null}
+initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 158.0, phi_rad: 0.0, psi_rad: 0.0}
+autopilot:
+  speed_kcas: 158.0
+  vt_cmd_fps: null
+  lateral: {bank_taper_height_ft: 50.0, bank_limit_ground_deg: 1.0}
+guidance:
+  flare: {retard_height_ft: 50.0, hold_height_ft: 5.0}
 environment:
   wind: {headwind_kt: 0.0, crosswind_kt: 0.0, shear: log}
   turbulence: {model: dryden, severity: light}

@@ -16,12 +16,13 @@
 #     100 ft the rudder takes out the crab to at most 3 deg of sideslip (the F-16 lands
 #     crabbed rather than wing-low: a slip needs more bank than the 5 deg the touchdown
 #     allows); on the rollout the centreline tracked at 3 times the beam's gain;
-#   - on main-gear contact the nose lowered at up to 20 deg/s (the pitch FLC's command;
+#   - on main-gear contact the nose lowered at up to 40 deg/s (the pitch FLC's command;
 #     the nose gear meets the runway at 11-16 deg/s of pitch rate, as it does at 3 deg/s,
 #     where the nose falls in at the end): the wing's lift comes off the mains at once. The
 #     F-16 touches down at about 250 ft/s with its lift near the weight; lowered at 3 deg/s
 #     the nose stayed up long enough for a gust to lift the wheels off again (17 of 100
-#     trial members skipped; 10 at 20 deg/s).
+#     trial members skipped; 10 at 20 deg/s; at the envelope's 158-KCAS approach 24 of 200
+#     at 20, 21 at 40 and at 60 deg/s, where the pitch FLC, not the command, sets the rate).
 # Before the envelope work (commit 850c2b6 and earlier) this file held the paper-structured
 # design tuned by `autoland tune` from IV.B (two-stage glide FLCs, the exponential flare): it
 # kept a steady -3 ft of path deviation, so the capture (|d| settled for its dwell) never
@@ -49,7 +50,7 @@ initial:
 guidance:
   gamma_d_rad: -0.045
   flare: {height_ft: 40.0, tau_s: 4.0, aim_ft: 5.0, law: sink_rate, retard_height_ft: 30.0, retard_s: 4.0, pitch_max_deg: 14.0, early_entry_max_ft: 120.0}
-  rollout: {brake: 0.5, stop_speed_kt: 5.0, elevator: fade, track_gain: 3.0, derotation_deg_s: 20.0}
+  rollout: {brake: 0.5, stop_speed_kt: 5.0, elevator: fade, track_gain: 3.0, derotation_deg_s: 40.0}
 autopilot:
   levels: 21
   vt_cmd_fps: 250.0

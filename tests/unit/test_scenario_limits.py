@@ -80,8 +80,8 @@ def test_scaling_factors_are_bounded(tmp_path, speed, key, bound):
     ("initial: {x_ft: -1.0e9}", "initial.x_ft", "-2e+06 ft"),
     ("environment: {wind: {speed_kt: 1000}}", "environment.wind.speed_kt", "300 kt"),
     ("sim: {dt_s: 0.08}", "sim.dt_s", "must be at most 0.05 s on JSBSim; found 0.08"),
-    ("guidance: {rollout: {derotation_deg_s: 30}}", "guidance.rollout.derotation_deg_s",
-     "less than or equal to 20 deg/s"),
+    ("guidance: {rollout: {derotation_deg_s: 90}}", "guidance.rollout.derotation_deg_s",
+     "less than or equal to 60 deg/s"),
 ])
 def test_jsbsim_numbers_are_bounded_too(tmp_path, extra, key, bound):
     err = error_of(tmp_path, JSBSIM + extra + "\n")
