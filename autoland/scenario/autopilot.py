@@ -97,6 +97,19 @@ class LateralConfig(_Strict):
         "touchdown while the localizer still steers); default: no taper")
     bank_limit_ground_deg: Annotated[float, Field(gt=0.0, le=45.0)] = Field(
         1.0, description="the tapered limit at the runway [deg]")
+
+    @model_validator(mode="after")
+    def _taper_inside_the_limit(self):
+        taper = self.bank_taper_height_ft
+        if taper is None:
+            return self
+        if self.bank_limit_height_ft is None or taper > self.bank_limit_height_ft:
+            raise ValueError(f"bank_taper_height_ft ({taper:g} ft) tapers the bank limit: it "
+                             "needs bank_limit_height_ft at or above it")
+        if self.bank_limit_ground_deg > self.bank_limit_deg:
+            raise ValueError(f"bank_limit_ground_deg ({self.bank_limit_ground_deg:g} deg) must "
+                             f"not exceed bank_limit_deg ({self.bank_limit_deg:g} deg)")
+        return self
     decrab_sideslip_max_deg: Annotated[float, Field(gt=0.0, le=20.0)] | None = Field(
         None, description="the decrab slips toward the runway heading as far as this "
         "sideslip [deg], the crab left over landing with the wheels (a real autoland's "

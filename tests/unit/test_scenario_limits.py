@@ -11,6 +11,7 @@ import pytest
 from autoland.errors import ScenarioError
 from autoland.kernel.layout import MAX_FRAMES
 from autoland.scenario import load_scenario
+from autoland.scenario.loader import PROJECT_DIR
 from autoland.scenario.yamlsrc import MAX_ALIASES, MAX_DEPTH, MAX_FILE_BYTES, MAX_VALUES
 
 BASE = """\
@@ -234,3 +235,18 @@ def test_text_that_cannot_be_written_is_refused(tmp_path):
 def test_long_values_are_cut_in_messages(tmp_path):
     err = error_of(tmp_path, BASE.replace("kind: linear", "kind: " + "x" * 100_000))
     assert err.key == "plant.kind" and len(str(err)) < 300
+
+
+F16_ENVELOPE = PROJECT_DIR / "scenarios" / "f16" / "envelope_mc.yaml"
+
+
+@pytest.mark.parametrize("lateral, words", [
+    ("{bank_limit_height_ft: null}", "needs bank_limit_height_ft at or above it"),
+    ("{bank_taper_height_ft: 150.0}", "needs bank_limit_height_ft at or above it"),
+    ("{bank_limit_ground_deg: 7.0}", "must not exceed bank_limit_deg (5 deg)"),
+])
+def test_a_bank_taper_lies_inside_its_limit(tmp_path, lateral, words):
+    # a taper the kernel would never fly (no limit height above it) is refused, not ignored
+    text = f"extends: {F16_ENVELOPE}\nname: taper\nautopilot:\n  lateral: {lateral}\n"
+    err = error_of(tmp_path, text)
+    assert (err.key, err.line) == ("autopilot.lateral", 4) and words in err.detail, str(err)
