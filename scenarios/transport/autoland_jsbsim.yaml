@@ -11,6 +11,10 @@
 #     4.5 s, aiming 6.75 ft below the runway: 1.5 ft/s at touchdown) starts at about 40 ft,
 #     an early entry when the sink reaches the law's rate at the height; the throttle
 #     retarded to idle from 35 ft; the elevator command slewed within the servo's rate;
+#     the flare's pitch FLC with twice the rate scaling it was tuned with for the former law
+#     (S1_edot 7.5, was 3.858; chosen on 200 members of seed 1616 in moderate turbulence:
+#     99 pass against 90, 61 land over 6 ft/s against 74; 5.5: 95; 2.5: 72; S1_e 8 or 14
+#     instead: 88 and 62);
 #   - the lateral autopilot: aileron on bank (PD+I), rudder on sideslip (a crab on the
 #     approach), a localizer FLC commanding the bank, a runway alignment from 150 ft that
 #     slips at most 2.5 deg (what the ailerons hold against the dihedral), a bank limit near
@@ -51,7 +55,7 @@ autopilot:
     pitch:     {su: 17.3, s1_e: 12.4, s1_edot: 12.4}
     deviation: {su: 4.6, s1_e: 0.0267, s1_edot: 0.0534, ki: 0.004, i_max: 1.0}
   flare:
-    pitch:     {su: 23.09, s1_e: 10.37, s1_edot: 3.858}
+    pitch:     {su: 23.09, s1_e: 10.37, s1_edot: 7.5}
     deviation: {su: 7.079, s1_e: 0.124, s1_edot: 0.06929, ki: 0.4299, i_max: 1.873}
   speed:       {su: 0.9, s1_e: 0.0317, s1_edot: 0.1, ki: 0.002, i_max: 0.3}
   lateral:

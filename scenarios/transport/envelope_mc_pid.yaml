@@ -6,7 +6,7 @@
 # clamped against u_max). Everything else, the flare law, retard, decrab, rollout and
 # limits, is the design of record's. The README compares the two, spec by spec.
 # It fails, as a baseline may: its nominal member (no wind, light turbulence) lands at
-# 10.9 ft/s and bounces; 15 of the 1000 members pass every spec (the fuzzy design: 659).
+# 8.3 ft/s; 54 of the 1000 members pass every spec (the fuzzy design: 711).
 extends: envelope_mc.yaml
 name: transport autoland, certification-style campaign, PID baseline
 autopilot:
@@ -16,7 +16,7 @@ autopilot:
       pitch: {kp: -300.3, ki: 0.0, kd: -300.3, u_max: 14.99}
       deviation: {kp: -0.1719, ki: -0.004, kd: -0.3439, u_max: 3.987}
     flare:
-      pitch: {kp: -335.2, ki: 0.0, kd: -124.7, u_max: 20.01}
+      pitch: {kp: -335.2, ki: 0.0, kd: -242.4, u_max: 20.01}
       deviation: {kp: -1.229, ki: -0.4299, kd: -0.6867, u_max: 6.135}
     speed: {kp: -0.03994, ki: -0.002, kd: -0.126, u_max: 0.78}
     lateral:

@@ -52,8 +52,8 @@ def test_the_climb_rate_follows_the_law_more_closely(runs):
         _, fl = _flare(run)
         law_fps = -(fl.h_ft + AIM_FT) / TAU_S
         err[ff] = float(np.sqrt(np.mean((fl.hdot_fps - law_fps) ** 2)))
-    # measured: 1.52 ft/s rms without, 1.10 with (still air, the 4-s law aiming 8 ft
-    # below); at touchdown 3.86 ft/s without against the law's 2.0, 1.58 with
+    # measured: 1.67 ft/s rms without, 1.30 with (still air, the 4-s law aiming 8 ft
+    # below); at touchdown 3.38 ft/s without against the law's 2.0, 2.12 with
     assert err[True] < 0.8 * err[False], err
 
 
