@@ -101,8 +101,8 @@ def command(w):
             if 0.0 <= ap.bank_limit_height_ft and s.h_ft <= ap.bank_limit_height_ft:
                 lim = ap.bank_limit_rad
                 if 0.0 < ap.bank_taper_height_ft and s.h_ft < ap.bank_taper_height_ft:
-                    lim = min(lim, max(ap.bank_limit_ground_rad,
-                                       lim * max(s.h_ft, 0.0) / ap.bank_taper_height_ft))
+                    lim = max(ap.bank_limit_ground_rad,
+                              lim * max(s.h_ft, 0.0) / ap.bank_taper_height_ft)
                 cmd = min(lim, max(-lim, cmd))
             m.phi_cmd_rad = cmd
     m.da_deg = -controllers.output(w.ctl[C_BANK], m.phi_cmd_rad - s.phi_rad, -s.p_rps)
