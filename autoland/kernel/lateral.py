@@ -20,7 +20,8 @@ heading comes to the runway's where the drift is inside the limit and the crab t
 left is the drift less the limit (a real autoland's runway alignment: the roll control must
 hold the slip, wing low, with the localizer's bank). On the ground (:func:`to_ground`)
 the wings are held level and the localizer's output is a heading command for the rudder
-and nose wheel.
+and nose wheel, the yaw FLC's output times ``rollout_rudder_gain`` (Table 1 answers a large
+heading error at zero yaw rate with half its output).
 """
 
 from __future__ import annotations
@@ -110,6 +111,8 @@ def command(w):
         err = m.psi_cmd_rad - s.psi_rad
         err = math.atan2(math.sin(err), math.cos(err))
         m.dr_deg = controllers.output(w.ctl[C_YAW], err, -s.r_rps)
+        if m.lateral_on_ground != 0.0:
+            m.dr_deg *= ap.rollout_rudder_gain
     else:
         had_prev, prev = m.has_prev_beta, m.prev_beta_rad
         m.prev_beta_rad = s.beta_rad

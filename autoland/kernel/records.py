@@ -85,6 +85,8 @@ AUTOPILOT = _dtype((
      "centreline asks for) from main-gear contact (1) or from nose-gear contact (0)"),
     ("rollout_track_gain", F8, "on the ground the localizer FLC sees y and its rate times "
      "this (the centreline tracked more tightly than the beam in the air; 1: the same)"),
+    ("rollout_rudder_gain", F8, "on the ground the yaw loop's output times this (1: as in "
+     "the air)"),
     ("has_lateral", F8, "a lateral autopilot flies aileron and rudder (0/1)"),
     ("has_localizer", F8, "the lateral autopilot has a localizer FLC (0/1)"),
     ("yaw_mode", F8, "YAW_HEADING, YAW_SIDESLIP or YAW_CRAB"),

@@ -66,6 +66,11 @@ class RolloutConfig(_Strict):
         1.0, description="on the rollout the localizer FLC sees the centreline offset and "
         "its rate times this (a runway is tracked more tightly than a beam; beyond the "
         "paper); 1: as in the air")
+    rudder_gain: Annotated[float, Field(gt=0.0, le=10.0)] = Field(
+        1.0, description="on the ground the yaw FLC's output (the rudder, and the nose wheel "
+        "it steers) times this: an output scaling factor switched at the rollout's lateral "
+        "law, since Table 1 answers a large heading error at zero yaw rate with half its "
+        "output (beyond the paper); 1: as in the air")
 
 
 class FlareConfig(_Strict):

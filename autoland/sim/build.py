@@ -169,6 +169,7 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         and ro.derotation_deg_s is not None else DEROTATION_RATE_RPS, "handover_s": HANDOVER_S,
         "has_rollout": ro is not None, "rollout_brake": ro.brake if ro is not None else 0.0,
         "rollout_track_gain": ro.track_gain if ro is not None else 1.0,
+        "rollout_rudder_gain": ro.rudder_gain if ro is not None else 1.0,
         "rollout_align_main": ro is not None and ro.lateral_from == "main_gear",
         "rollout_stop_fps": ro.stop_speed_kt * KT_TO_FPS if ro is not None else 0.0,
         "steer_per_rudder_deg": (1.0 / plant.rudder_travel_deg

@@ -31,6 +31,10 @@
 # 24); with the bank taper and the 40-deg/s derotation 173; the retard from 50 ft 181 (5 and
 # 14; from 70 ft 173, 13 hard; over 6 s 174; at 153 or 163 KCAS 171 and 166); with the
 # flare's attitude held below 5 ft 191 (5 and 4).
+# The flare's pitch FLC with S_u 15 deg (the glide path's 11.5): on 300 members of seed 1616
+# in moderate turbulence 276 pass against 272 (landings over 10 ft/s 19 -> 17, bounces
+# 9 -> 4); its S1_edot doubled instead 253, the flare path FLC's S1_edot doubled 258; judged
+# on the campaign's seed 2026: 948 against 930.
 extends: landing_jsbsim.yaml
 name: F-16 autoland, certification-style campaign
 initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 158.0, phi_rad: 0.0, psi_rad: 0.0}
@@ -38,6 +42,8 @@ autopilot:
   speed_kcas: 158.0
   vt_cmd_fps: null
   lateral: {bank_taper_height_ft: 50.0, bank_limit_ground_deg: 1.0}
+  flare:
+    pitch: {su: 15.0, s1_e: 15.5, s1_edot: 7.5}
 guidance:
   flare: {retard_height_ft: 50.0, hold_height_ft: 5.0}
 environment:

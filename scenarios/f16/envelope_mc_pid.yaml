@@ -14,7 +14,7 @@ autopilot:
       pitch: {kp: -249.5, ki: 0.0, kd: -120.7, u_max: 9.967}
       deviation: {kp: -0.1719, ki: -0.004, kd: -0.3439, u_max: 3.987}
     flare:
-      pitch: {kp: -249.5, ki: 0.0, kd: -120.7, u_max: 9.967}
+      pitch: {kp: -325.5, ki: 0.0, kd: -157.5, u_max: 13.0}
       deviation: {kp: -0.84, ki: -0.3, kd: -0.42, u_max: 5.2}
     speed: {kp: -0.09969, ki: -0.002, kd: -0.2255, u_max: 0.2169}
     lateral:

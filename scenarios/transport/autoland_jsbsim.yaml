@@ -20,7 +20,16 @@
 #     slips at most 2.5 deg (what the ailerons hold against the dihedral), a bank limit near
 #     the ground, a rollout on the centreline with rudder, nose wheel and brakes to a stop
 #     (the centreline tracked at 3 times the beam's gain), its lateral law from main-gear
-#     contact (the crab the limited decrab leaves taken out by the rudder at once).
+#     contact (the crab the limited decrab leaves taken out by the rudder at once, with
+#     twice the yaw FLC's output, `rudder_gain`: Table 1 gives half its S_u to a large error
+#     at zero rate; on 200 members of seed 1616 in moderate turbulence rollouts over 27 ft
+#     off the centreline 18 -> 12, with the envelope approach 3 -> 1, no member worse);
+#   - the bank FLC with S_u 45 deg, S1_e 30, S1_edot 9 (was 23, 20, 6): Table 1 answers a
+#     steady bank error with half its S_u, so with 23 the aileron held at most 11.5 of its
+#     20 deg against the roll of a gust's sideslip (C_l_beta / C_l_da = 5.3 deg of aileron a
+#     degree); chosen on 200 members of seed 1616 in moderate turbulence: banks over 5 deg
+#     at touchdown 33 -> 8, offsets over 27 ft 20 -> 6, 119 pass against 99 (S_u 35: 114,
+#     60: 118; S1_edot 12 with S_u 23: 107).
 # Approach at 136 KCAS (230 ft/s at sea level): at the paper's 250 ft/s this aircraft
 # (CL0 = 1.0 with flaps) flies at 0.2 deg of alpha and touches down at about 0.3 deg of pitch,
 # so turbulence puts the nose wheel down first; at 230 ft/s alpha is 2.3 deg.
@@ -44,7 +53,7 @@ initial:
 guidance:
   gamma_d_rad: -0.045
   flare: {height_ft: 20.03, tau_s: 4.5, aim_ft: 6.75, law: sink_rate, feedforward: true, early_entry_max_ft: 181.3, retard_height_ft: 35.42, retard_s: 7.744, retard_floor_kt: 5.0, pitch_max_deg: 8.0}
-  rollout: {brake: 0.5, stop_speed_kt: 5.0, elevator: fade, track_gain: 3.0, lateral_from: main_gear}
+  rollout: {brake: 0.5, stop_speed_kt: 5.0, elevator: fade, track_gain: 3.0, lateral_from: main_gear, rudder_gain: 2.0}
 autopilot:
   levels: 21
   speed_kcas: 136.3
@@ -64,7 +73,7 @@ autopilot:
     decrab_sideslip_max_deg: 2.5
     bank_limit_height_ft: 100.0
     bank_limit_deg: 4.0
-    bank:      {su: 23.0, s1_e: 20.0, s1_edot: 6.0, ki: 100.0, i_max: 10.0}
+    bank:      {su: 45.0, s1_e: 30.0, s1_edot: 9.0, ki: 100.0, i_max: 10.0}
     yaw:       {su: 25.0, s1_e: 5.7, s1_edot: 4.3}
     localizer: {su: 0.25, s1_e: 0.0055, s1_edot: 0.035, ki: 0.0001, i_max: 0.05}
 sim:

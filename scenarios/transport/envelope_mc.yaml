@@ -8,8 +8,24 @@
 # mass +/-10 % (aircraft/transport/envelope.yaml); a glide slope of 2.5-3.25 deg; a runway
 # 0-5,000 ft above sea level (the speeds are KCAS); a start up to 300 ft below or above the
 # path and up to 200 ft beside it. Judged by the transport class's landing specs.
+# The envelope approach: 151.3 KCAS with the flaps at 0.7 (the design of record: 136.3 KCAS,
+# full flaps), the same 2.1 deg of alpha (C_L0 = 0.2 + 0.8 flap), the reduced flap and
+# higher speed an operator flies in gusts and strong crosswinds: a gust's airspeed is a
+# smaller part of the speed, the elevator and ailerons have 23 % more dynamic pressure, the
+# crab in a crosswind is smaller. On 200 members of seed 1616 in moderate turbulence 166
+# pass against 119 (landings over 6 ft/s 54 -> 23, rollouts off the centreline 18 -> 3);
+# flaps 0.8 at 146.3 KCAS 156, 0.9 at 141.3 132, 0.6 at 157 160. Its flare pitch FLC has
+# S_u 30 deg (the design of record's 23.09): on those 200 members 172 pass against 168
+# (landings over 6 ft/s 23 -> 17), on the campaign's seed 2026 896 against 885 (64 -> 47),
+# on 100 members of seed 8 95 against 90.
 extends: autoland_jsbsim.yaml
 name: transport autoland, certification-style campaign
+plant: {flaps: 0.7}
+initial: {airspeed_kcas: 151.3}
+autopilot:
+  speed_kcas: 151.3
+  flare:
+    pitch: {su: 30.0, s1_e: 10.37, s1_edot: 7.5}
 environment:
   wind: {headwind_kt: 0.0, crosswind_kt: 0.0, shear: log}
   turbulence: {model: dryden, severity: light}

@@ -6,7 +6,8 @@
 # clamped against u_max). Everything else, the flare law, retard, decrab, rollout and
 # limits, is the design of record's. The README compares the two, spec by spec.
 # It fails, as a baseline may: its nominal member (no wind, light turbulence) lands at
-# 8.3 ft/s; 54 of the 1000 members pass every spec (the fuzzy design: 711).
+# 11.2 ft/s, nose first (-4.1 deg); 9 of the 1000 members pass every spec (the fuzzy design:
+# 885).
 extends: envelope_mc.yaml
 name: transport autoland, certification-style campaign, PID baseline
 autopilot:
@@ -16,10 +17,10 @@ autopilot:
       pitch: {kp: -300.3, ki: 0.0, kd: -300.3, u_max: 14.99}
       deviation: {kp: -0.1719, ki: -0.004, kd: -0.3439, u_max: 3.987}
     flare:
-      pitch: {kp: -335.2, ki: 0.0, kd: -242.4, u_max: 20.01}
+      pitch: {kp: -435.5, ki: 0.0, kd: -315.0, u_max: 26.0}
       deviation: {kp: -1.229, ki: -0.4299, kd: -0.6867, u_max: 6.135}
     speed: {kp: -0.03994, ki: -0.002, kd: -0.126, u_max: 0.78}
     lateral:
-      bank: {kp: -644.0, ki: -100.0, kd: -193.2, u_max: 19.93}
+      bank: {kp: -1890.0, ki: -100.0, kd: -567.0, u_max: 39.0}
       yaw: {kp: -199.5, ki: 0.0, kd: -150.5, u_max: 21.67}
       localizer: {kp: -0.001925, ki: -0.0001, kd: -0.01225, u_max: 0.2167}

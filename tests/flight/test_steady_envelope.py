@@ -1,6 +1,7 @@
 """Each aircraft's design of record at the corners of its autoland envelope in steady air
-(issue 12), and the F-16's envelope approach (``envelope_mc.yaml``: 158 KCAS, the retard
-from 50 ft, the flare's attitude hold and the bank taper) judged by its class's specs: steady
+(issue 12), and the envelope approaches (``envelope_mc.yaml``; the F-16's: 158 KCAS, the
+retard from 50 ft, the flare's attitude hold and the bank taper; the transport's: 151.3 KCAS
+with the flaps at 0.7) judged by its class's specs: steady
 winds at their limits (transport: headwind 25 kt, tailwind 10, crosswind
 25; F-16: 25 / 10 / 15), a crosswind with a headwind in log shear, glide slopes of 2.5 and
 3.5 deg, starts 300 ft above and 200 ft below the path. Every spec of the design's own
@@ -16,8 +17,9 @@ from autoland.sim.build import simulate
 
 DESIGNS = {"transport": ROOT / "scenarios" / "transport" / "autoland_jsbsim.yaml",
            "f16": ROOT / "scenarios" / "f16" / "landing_jsbsim.yaml",
-           "f16 envelope": ROOT / "scenarios" / "f16" / "envelope_mc.yaml"}
-CROSS_KT = {"transport": 25.0, "f16": 15.0, "f16 envelope": 15.0}
+           "f16 envelope": ROOT / "scenarios" / "f16" / "envelope_mc.yaml",
+           "transport envelope": ROOT / "scenarios" / "transport" / "envelope_mc.yaml"}
+CROSS_KT = {"transport": 25.0, "f16": 15.0, "f16 envelope": 15.0, "transport envelope": 25.0}
 CONDITIONS = {
     "headwind 25 kt": "environment: {wind: {headwind_kt: 25.0, crosswind_kt: 0.0}}",
     "tailwind 10 kt": "environment: {wind: {headwind_kt: -10.0, crosswind_kt: 0.0}}",

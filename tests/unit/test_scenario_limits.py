@@ -83,6 +83,10 @@ def test_scaling_factors_are_bounded(tmp_path, speed, key, bound):
     ("sim: {dt_s: 0.08}", "sim.dt_s", "must be at most 0.05 s on JSBSim; found 0.08"),
     ("guidance: {rollout: {derotation_deg_s: 90}}", "guidance.rollout.derotation_deg_s",
      "less than or equal to 60 deg/s"),
+    ("guidance: {rollout: {rudder_gain: 0.0}}", "guidance.rollout.rudder_gain",
+     "greater than 0"),
+    ("guidance: {rollout: {rudder_gain: 25.0}}", "guidance.rollout.rudder_gain",
+     "less than or equal to 10"),
 ])
 def test_jsbsim_numbers_are_bounded_too(tmp_path, extra, key, bound):
     err = error_of(tmp_path, JSBSIM + extra + "\n")
