@@ -12,6 +12,11 @@ trim throttle. The deviation's rate is the plant's, from its ground velocity, wh
 measures one (``ddot_fps`` not NaN), else eq. 1. Each phase has its own pair of elevator
 controllers; their stages restart at the phase change.
 
+Spoilers: in the air at the plant's trim position (``trim_spoiler``; 0 unless the plant is
+trimmed with them out), in the sink-rate flare with direct lift (``has_lift``) that plus
+the flare's lift FLC's output on the flare's sink-rate error and its rate (Table 1's sign:
+a sink faster than the law's retracts them), held inside 0-1; on the ground deployed.
+
 The pitch FLC holds attitude, not flight-path angle: on the paper's transport, elevator
 feedback of gamma = theta - alpha feeds alpha back with the wrong sign and, above about
 70 deg of elevator per rad, makes the short period statically unstable. The path is
@@ -41,6 +46,7 @@ from autoland.kernel import controllers, lateral
 from autoland.kernel.events import event
 from autoland.kernel.layout import (
     C_FLARE_DEV,
+    C_FLARE_LIFT,
     C_FLARE_PITCH,
     C_GLIDE_DEV,
     C_GLIDE_PITCH,
@@ -110,8 +116,10 @@ def _enter_flare(w, t_s, cause, alpha_rad, from_state) -> None:
     m.dtheta_rad = 0.0
     m.sink_err_prev = math.nan
     m.sink_errdot = 0.0
+    m.dspoiler = 0.0
     controllers.reset(w.ctl[C_FLARE_PITCH])
     controllers.reset(w.ctl[C_FLARE_DEV])
+    controllers.reset(w.ctl[C_FLARE_LIFT])
     if cause == CA_FLARE_SINK:
         event(w, EV_FLARE, cause, t_s, s.h_ft, -s.hdot_fps, GROUP_AUTOPILOT)
     else:
@@ -122,7 +130,7 @@ def _enter_flare(w, t_s, cause, alpha_rad, from_state) -> None:
 def reset(w) -> None:
     """The initial phase, first scaling stages, no events."""
     ap, m = w.ap, w.apm
-    for i in (C_GLIDE_PITCH, C_GLIDE_DEV, C_FLARE_PITCH, C_FLARE_DEV, C_SPEED):
+    for i in (C_GLIDE_PITCH, C_GLIDE_DEV, C_FLARE_PITCH, C_FLARE_DEV, C_SPEED, C_FLARE_LIFT):
         controllers.reset(w.ctl[i])
     if ap.has_lateral != 0.0:
         lateral.reset(w)
@@ -147,6 +155,7 @@ def reset(w) -> None:
     m.dtheta_rad = 0.0
     m.sink_err_prev = math.nan
     m.sink_errdot = 0.0
+    m.dspoiler = 0.0
     m.t_retard_s = math.nan
     m.throttle_retard0 = ap.trim_throttle
     m.elevator_prev_deg = ap.trim_elevator_deg
@@ -240,7 +249,9 @@ def _flare_sink(w):
     """The sink-rate flare: the path loop (the flare's deviation FLC) turns the sink-rate
     error e = -(h + aim)/tau - h_dot into an attitude increment on the attitude at entry,
     which the flare's pitch FLC holds about the elevator at entry (bumpless by
-    construction). Sets the elevator parts, the commands and the telemetry's law height."""
+    construction); with direct lift, the lift loop (the flare's lift FLC) turns the same
+    error and rate into a spoiler increment on the trim's. Sets the elevator parts, the
+    spoiler increment, the commands and the telemetry's law height."""
     s, ap, m = w.cur, w.ap, w.apm
     tf_s = s.t_s - m.t_flare_s
     m.h_cmd_ft = flare_law.height_ft(ap.flare_h0_ft, ap.flare_tau_s, ap.flare_aim_ft, tf_s)
@@ -256,6 +267,8 @@ def _flare_sink(w):
         m.sink_errdot += (raw - m.sink_errdot) * dt / (SINK_RATE_FILTER_S + dt)
     m.sink_err_prev = e
     m.dtheta_rad = -math.radians(controllers.output(w.ctl[C_FLARE_DEV], e, m.sink_errdot))
+    if ap.has_lift != 0.0:
+        m.dspoiler = controllers.output(w.ctl[C_FLARE_LIFT], e, m.sink_errdot)
     floor = min(ap.flare_pitch_min_rad, m.theta_ref_rad + FLARE_FLOOR_RATE_RPS * tf_s)
     m.gamma_cmd_rad = math.asin(max(-1.0, min(1.0, hdot_cmd / s.vt_fps)))
     ff = 0.0
@@ -392,7 +405,8 @@ def _finish(w) -> bool:
     m.throttle_prev = throttle
     c.aileron_deg = aileron
     c.rudder_deg = rudder
-    c.spoiler = 0.0
+    sp = ap.trim_spoiler + (m.dspoiler if m.phase == FLARE else 0.0)
+    c.spoiler = 0.0 if sp < 0.0 else 1.0 if sp > 1.0 else sp
     c.brake = 0.0
     c.steer = 0.0
     _telemetry(w)

@@ -164,6 +164,7 @@ def _log_row(w, row) -> None:
     row.vg_fps = s.vg_fps
     row.brake_cmd = c.brake
     row.steer_cmd = c.steer
+    row.spoiler_cmd = c.spoiler
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

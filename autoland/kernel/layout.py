@@ -147,9 +147,9 @@ MAX_EVENTS = 64
 
 #: The autopilot's controller slots (``w.ctl``).
 CONTROLLERS = ("glide.pitch", "glide.deviation", "flare.pitch", "flare.deviation", "speed",
-               "lateral.bank", "lateral.yaw", "lateral.localizer")
+               "lateral.bank", "lateral.yaw", "lateral.localizer", "flare.lift")
 (C_GLIDE_PITCH, C_GLIDE_DEV, C_FLARE_PITCH, C_FLARE_DEV, C_SPEED, C_BANK, C_YAW,
- C_LOC) = range(len(CONTROLLERS))
+ C_LOC, C_FLARE_LIFT) = range(len(CONTROLLERS))
 N_CTL = len(CONTROLLERS)
 KIND_NONE, KIND_FUZZY, KIND_PID = 0.0, 1.0, 2.0
 
@@ -230,7 +230,8 @@ CONTROLS_ROWS = (
     ("throttle", F8, "throttle command 0-1"),
     ("aileron_deg", F8, "aileron command [deg]"),
     ("rudder_deg", F8, "rudder command [deg]"),
-    ("spoiler", F8, "ground spoilers 0-1"),
+    ("spoiler", F8, "spoilers 0-1 (the trim's in the air, modulated in the flare with direct "
+     "lift; deployed on the ground)"),
     ("brake", F8, "wheel brakes 0-1"),
     ("steer", F8, "nose-wheel steering -1..1, + nose right"),
 )
@@ -302,6 +303,7 @@ LOG_ROWS = (
     ("vg_fps", F8, "ground speed [ft/s]"),
     ("brake_cmd", F8, "wheel-brake command 0-1"),
     ("steer_cmd", F8, "nose-wheel command -1..1"),
+    ("spoiler_cmd", F8, "spoiler command 0-1"),
 )
 LOG = _dtype(LOG_ROWS)
 COLUMNS = tuple(r[0] for r in LOG_ROWS)

@@ -128,6 +128,10 @@ AUTOPILOT = _dtype((
     ("bank_limit_ground_rad", F8, "to this at the runway [rad]"),
     ("decrab_sideslip_max_rad", F8, "the decrab slips at most this much [rad] (inf: it aligns "
      "the heading whatever the sideslip)"),
+    ("has_lift", F8, "sink-rate flare: direct lift, the spoilers modulated by the flare's lift "
+     "loop about trim_spoiler (0/1)"),
+    ("trim_spoiler", F8, "the spoiler position the plant is trimmed and flies with in the air "
+     "0-1 (0: retracted)"),
 ))
 
 AUTOPILOT_MEMORY = _dtype((
@@ -164,6 +168,8 @@ AUTOPILOT_MEMORY = _dtype((
     ("dtheta_rad", F8, "sink-rate flare: the path loop's attitude increment [rad]"),
     ("sink_err_prev", F8, "sink-rate flare: last frame's sink-rate error [ft/s]; NaN: none"),
     ("sink_errdot", F8, "sink-rate flare: its filtered rate [ft/s^2]"),
+    ("dspoiler", F8, "sink-rate flare: the lift loop's spoiler increment on trim_spoiler (0-1 "
+     "units)"),
     ("t_retard_s", F8, "time the throttle retard began [s]; NaN: not yet"),
     ("throttle_retard0", F8, "throttle command when it began"),
     ("elevator_prev_deg", F8, "last frame's elevator command [deg]; NaN: none"),

@@ -4,6 +4,8 @@ touchdown."""
 
 from __future__ import annotations
 
+import numpy as np
+
 from autoland.plots.approach import ELEVATOR_SCALES, elevator_panel
 from autoland.plots.draw import DASHED, DOTTED, RAD_DEG, lines, sheet
 from autoland.plots.facts import Drawn, FigureFacts
@@ -40,11 +42,23 @@ _pitch = lines(("theta_rad", "theta", {"scale": RAD_DEG}),
 _sink = lines(("hdot_fps", "sink rate", {"scale": -1.0}), ylabel="sink rate [ft/s]")
 _throttle = lines(("throttle_cmd", "command", DOTTED), ("throttle", "throttle"),
                   ylabel="throttle [0-1]")
+_spoilers = lines(("spoiler_cmd", "spoiler command"), ylabel="spoilers [0-1]")
+
+
+def moves_spoilers(ts) -> bool:
+    """Whether the run's flare moved its spoilers (direct lift): the spoiler command takes
+    more than one value in the flare phase."""
+    if "spoiler_cmd" not in ts:
+        return False
+    flaring = ts["phase"].astype(str).to_numpy() == "flare"
+    sp = ts["spoiler_cmd"].to_numpy()[flaring]
+    return sp.size > 0 and bool(np.ptp(sp) > 0.0)
 
 
 def flare_figures(ts, events, facts: FigureFacts) -> list[Drawn]:
     """Figs. 13-16: the flare's path and its error, pitch, sink rate, elevator and
-    throttle, up to just after the touchdown."""
+    throttle (and the spoilers, where direct lift moved them), up to just after the
+    touchdown."""
     t0, t1 = flare_window(ts, events)
     t_td = next((e.t_s for e in events if e.name == "touchdown"), None)
     lead = flare_start_s(ts, events) - t0
@@ -66,8 +80,10 @@ def flare_figures(ts, events, facts: FigureFacts) -> list[Drawn]:
                              ELEVATOR_SCALES), (_throttle, {"throttle": 1.0,
                                                             "throttle_cmd": 1.0})]),
     ]
+    if moves_spoilers(ts):
+        sheets[-1][1].append((_spoilers, {"spoiler_cmd": 1.0}))
     return [sheet(key, facts, ts, events, t0, t1, panels, what) for key, panels in sheets]
 
 
 __all__ = ["FLARE_LEAD_S", "TOUCHDOWN_TAIL_S", "flare_figures", "flare_start_s",
-           "flare_window"]
+           "flare_window", "moves_spoilers"]

@@ -70,6 +70,18 @@ class PhaseConfig(_Strict):
     deviation: FLCConfig
 
 
+class FlarePhaseConfig(PhaseConfig):
+    """The flare's FLCs: the elevator's pitch and deviation FLCs and, with direct lift, the
+    spoilers' lift FLC."""
+
+    lift: FLCConfig | None = Field(
+        None, description="direct lift (beyond the paper; the sink-rate flare only): e = the "
+        "flare's sink-rate error h_dot_cmd - h_dot [ft/s], edot its rate [ft/s^2], the same "
+        "inputs as the flare's deviation FLC; out: spoiler increment [0-1] on "
+        "plant.spoilers, Table 1's sign (a sink faster than the law's retracts them, more "
+        "lift); the sum is held inside 0-1")
+
+
 class LateralConfig(_Strict):
     """The lateral FLCs: aileron on bank, rudder on heading or sideslip, and optionally a
     localizer FLC whose output (rad) is the bank command."""
@@ -145,6 +157,12 @@ class PIDPhaseConfig(_Strict):
     deviation: PIDConfig
 
 
+class PIDFlareConfig(PIDPhaseConfig):
+    """The flare's PIDs, in place of its pitch, deviation and lift FLCs."""
+
+    lift: PIDConfig | None = None
+
+
 class PIDLateralConfig(_Strict):
     """The lateral PIDs, in place of the bank, yaw and localizer FLCs."""
 
@@ -157,7 +175,7 @@ class PIDSection(_Strict):
     """A PID for every loop the autopilot flies, under the FLC's name."""
 
     glide: PIDPhaseConfig
-    flare: PIDPhaseConfig | None = None
+    flare: PIDFlareConfig | None = None
     speed: PIDConfig
     lateral: PIDLateralConfig | None = None
 
@@ -165,15 +183,18 @@ class PIDSection(_Strict):
 def _pid_mismatch(ap: dict, pid: PIDSection) -> str:
     """Which loop of the FLC sections ``ap`` (validated data) the PID section lacks or has
     in excess, or ''."""
-    lat = ap.get("lateral")
-    flown = {"flare": ap.get("flare") is not None, "lateral": lat is not None,
-             "lateral.localizer": lat is not None and lat.localizer is not None}
+    lat, flare = ap.get("lateral"), ap.get("flare")
+    flown = {"flare": flare is not None, "lateral": lat is not None,
+             "lateral.localizer": lat is not None and lat.localizer is not None,
+             "flare.lift": flare is not None and flare.lift is not None}
     given = {"flare": pid.flare is not None, "lateral": pid.lateral is not None,
-             "lateral.localizer": pid.lateral is not None and pid.lateral.localizer is not None}
+             "lateral.localizer": pid.lateral is not None and pid.lateral.localizer is not None,
+             "flare.lift": pid.flare is not None and pid.flare.lift is not None}
+    parent = {"lateral.localizer": "lateral", "flare.lift": "flare"}
     for loop, fly in flown.items():
         if fly and not given[loop]:
             return f"a PID for {loop} is missing: autopilot.{loop} is flown"
-        if given[loop] and not fly and (loop != "lateral.localizer" or flown["lateral"]):
+        if given[loop] and not fly and (loop not in parent or flown[parent[loop]]):
             return f"a PID for {loop} is given, but there is no autopilot.{loop} to replace"
     return ""
 
@@ -223,7 +244,7 @@ class AutopilotConfig(_Strict):
         "trim", description="angle of attack in the flare's attitude command theta_cmd = "
         "gamma_cmd + alpha_ref: trim (the paper's) or entry (alpha when the flare starts)")
     glide: PhaseConfig
-    flare: PhaseConfig | None = None
+    flare: FlarePhaseConfig | None = None
     speed: FLCConfig
     lateral: LateralConfig | None = None
     controller: Literal["fuzzy", "pid"] = Field(

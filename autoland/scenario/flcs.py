@@ -14,6 +14,7 @@ FLC_SIGNALS = {
     "bank": ("bank error [rad]", "-p [rad/s]", "-delta_a [deg]"),
     "yaw": ("heading error or -beta [rad]", "-r or -beta_dot [rad/s]", "+-delta_r [deg]"),
     "localizer": ("-y [ft]", "-y_dot [ft/s]", "-bank command [rad]"),
+    "lift": ("sink-rate error [ft/s]", "its rate [ft/s^2]", "spoiler increment [0-1]"),
 }
 
 
@@ -27,6 +28,8 @@ def scenario_flcs(sc: Scenario) -> dict[str, tuple[FLCConfig, str]]:
     if ap.flare is not None:
         out["flare.pitch"] = (ap.flare.pitch, "pitch")
         out["flare.deviation"] = (ap.flare.deviation, "deviation")
+        if ap.flare.lift is not None:
+            out["flare.lift"] = (ap.flare.lift, "lift")
     out["speed"] = (ap.speed, "speed")
     if ap.lateral is not None:
         out["lateral.bank"] = (ap.lateral.bank, "bank")

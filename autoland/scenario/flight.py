@@ -34,6 +34,8 @@ from autoland.scenario.common import Strict as _Strict
 DEFAULT_DT_S = {"linear": 0.02, "jsbsim": 1.0 / 120.0}
 #: the largest step JSBSim's plant takes [s]
 JSBSIM_DT_MAX_S = 0.05
+#: The spoiler command a JSBSim model with spoilers reads (plant.spoilers needs it).
+SPOILER_PROPERTY = "fcs/spoiler-cmd-norm"
 AIM_MAX_FT = 1000.0
 
 _Aim = between(0.0, AIM_MAX_FT)
@@ -170,6 +172,10 @@ class JSBSimPlantConfig(_Strict):
         "envelope (where the model can vary it)")
     flaps: Annotated[float, Field(ge=0.0, le=1.0)] | None = Field(
         None, description="flap command 0-1; default the model's approach setting")
+    spoilers: Annotated[float, Field(ge=0.0, le=0.5)] | None = Field(
+        None, description="spoiler position 0-0.5 the aircraft is trimmed and flies with in "
+        "the air: the bias about which direct lift (autopilot.flare.lift) modulates them; "
+        "needs a model with spoilers (fcs/spoiler-cmd-norm); default retracted")
     gear_down: bool = True
 
     @field_validator("aircraft", mode="before")
@@ -211,6 +217,21 @@ class JSBSimPlantConfig(_Strict):
         if not Path(folder).is_dir():
             raise ValueError(f"no such folder {folder!r}")
         return folder
+
+    @field_validator("spoilers")
+    @classmethod
+    def _model_has_spoilers(cls, value: float | None, info: ValidationInfo):
+        from autoland.aircraft import aircraft_file
+
+        name = info.data.get("aircraft")
+        if not value or name is None:
+            return value
+        stock, folder = info.data.get("stock", False), info.data.get("aircraft_dir")
+        path = aircraft_file(name, stock, Path(folder) if folder else None)
+        if SPOILER_PROPERTY not in path.read_text(errors="replace"):
+            raise ValueError(f"{'stock ' if stock else ''}{name} has no spoilers "
+                             f"({SPOILER_PROPERTY} is not in {path.name})")
+        return value
 
     @field_validator("cg_frac_cbar", "mass_lb")
     @classmethod

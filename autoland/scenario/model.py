@@ -16,10 +16,12 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 from autoland.kernel.layout import MAX_FRAMES
 from autoland.scenario.autopilot import (  # noqa: F401  (the schema's names, in one place)
     AutopilotConfig,
+    FlarePhaseConfig,
     FLCConfig,
     LateralConfig,
     PhaseConfig,
     PIDConfig,
+    PIDFlareConfig,
     PIDLateralConfig,
     PIDPhaseConfig,
     PIDSection,
@@ -195,6 +197,21 @@ class Scenario(_Strict):
     def _flare_has_controllers(self):
         if self.guidance.flare is not None and self.autopilot.flare is None:
             raise ValueError("guidance.flare needs autopilot.flare controllers")
+        return self
+
+    @model_validator(mode="after")
+    def _lift_has_spoilers(self):
+        flare = self.autopilot.flare
+        if flare is None or flare.lift is None:
+            return self
+        lift, law = ("autopilot", "flare", "lift"), self.guidance.flare
+        if law is None or law.law != "sink_rate":
+            raise _error_at(lift, "lift", "direct lift flies the sink-rate flare's error: it "
+                            "needs guidance.flare.law: sink_rate")
+        spoilers = getattr(self.plant, "spoilers", None)
+        if not spoilers:
+            raise _error_at(lift, "lift", "direct lift modulates the spoilers about the "
+                            "trim's: it needs plant.spoilers above 0 (on JSBSim)")
         return self
 
     @model_validator(mode="after")

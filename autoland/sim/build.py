@@ -69,7 +69,7 @@ def _jsbsim_plant(sc: Scenario, dt_s: float):
         psi_rad=ic.psi_rad, p_rps=ic.p_rps, q_rps=ic.q_rps, r_rps=ic.r_rps,
         crab_into_wind=ic.crab_into_wind)
     config = Configuration(gear_down=pl.gear_down, flaps=pl.flaps, cg_frac_cbar=pl.cg_frac_cbar,
-                           mass_lb=pl.mass_lb)
+                           mass_lb=pl.mass_lb, spoilers=pl.spoilers)
     return JSBSimPlant(pl.aircraft, stock=pl.stock, runway=runway, ic=jic, config=config,
                        dt_s=dt_s, environment=environment_of(sc),
                        substeps=sc.sim.fdm_substeps, aircraft_dir=pl.aircraft_dir)
@@ -212,6 +212,8 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         "decrab_sideslip_max_rad": math.radians(lat.decrab_sideslip_max_deg)
         if lat is not None and lat.decrab_sideslip_max_deg is not None else math.inf,
         "rollout_elevator_fade": ro is not None and ro.elevator == "fade",
+        "has_lift": ap.flare is not None and ap.flare.lift is not None,
+        "trim_spoiler": getattr(plant, "trim_spoiler", 0.0),
     }
     return PaperAutopilot(params, loops, plant.dt_s)
 

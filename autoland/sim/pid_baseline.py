@@ -27,6 +27,8 @@ def derived_pid_section(sc: Scenario, digits: int = 4, ki: float = 0.0) -> dict:
     out: dict = {"glide": {"pitch": one(ap.glide.pitch), "deviation": one(ap.glide.deviation)}}
     if ap.flare is not None:
         out["flare"] = {"pitch": one(ap.flare.pitch), "deviation": one(ap.flare.deviation)}
+        if ap.flare.lift is not None:
+            out["flare"]["lift"] = one(ap.flare.lift)
     out["speed"] = one(ap.speed)
     if ap.lateral is not None:
         lat = {"bank": one(ap.lateral.bank), "yaw": one(ap.lateral.yaw)}

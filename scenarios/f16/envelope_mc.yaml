@@ -9,9 +9,17 @@
 # above sea level (the speeds are KCAS); a start up to 300 ft below or above the path and
 # up to 200 ft beside it, wings level on the runway heading. Judged by the fighter class's
 # landing specs.
-# The envelope's approach is flown at 158 KCAS, 10 kt over the paper's 250 ft/s (148 KCAS at
-# sea level): the gust additive a crew flies in turbulence, which leaves the flare 2 deg of
-# alpha below the 14-deg attitude ceiling to answer a lost gust with; the throttle retards
+# The envelope's approach is flown at 180 KCAS, 32 kt over the paper's 250 ft/s (148 KCAS at
+# sea level; it was 158 KCAS): the gust additive a crew flies in turbulence, here a large
+# one, which trims the approach at 8.3 deg of alpha and 5.7 of pitch (JSBSim's trim at sea
+# level; 158 KCAS: 11.1 and 8.5, 148 KCAS 12.7 and 10.1), so the flare has room below its
+# 14-deg attitude ceiling to answer a lost gust with, and a gust's airspeed is a smaller part
+# of the speed. On 300 members of seed 1616 in moderate turbulence: 158 KCAS 276 pass, 165
+# 285, 172 287, 180 293 (landings over 10 ft/s 17 -> 4, touchdowns 1620 ft past the
+# threshold on average against 1327, at most 2570); at 180 KCAS the flare path FLC's S1_e
+# 0.2 or 0.3 instead of 0.1: 291 and 289; the attitude held below 3 ft instead of 5: 286
+# (10 bounces). The additive's cost is the runway: touchdowns longer, the rollout faster. The
+# throttle retards
 # from 50 ft (over 4 s, as before; it was from 30 ft) so the additive is bled in the flare;
 # below 5 ft the flare's attitude command rises no more (hold_height_ft), so the wheels meet
 # the runway without the pitch rate that raised the lift as they did: of the 200 trial
@@ -37,9 +45,9 @@
 # on the campaign's seed 2026: 948 against 930.
 extends: landing_jsbsim.yaml
 name: F-16 autoland, certification-style campaign
-initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 158.0, phi_rad: 0.0, psi_rad: 0.0}
+initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 180.0, phi_rad: 0.0, psi_rad: 0.0}
 autopilot:
-  speed_kcas: 158.0
+  speed_kcas: 180.0
   vt_cmd_fps: null
   lateral: {bank_taper_height_ft: 50.0, bank_limit_ground_deg: 1.0}
   flare:

@@ -18,14 +18,28 @@
 # S_u 30 deg (the design of record's 23.09): on those 200 members 172 pass against 168
 # (landings over 6 ft/s 23 -> 17), on the campaign's seed 2026 896 against 885 (64 -> 47),
 # on 100 members of seed 8 95 against 90.
+# Direct lift in the flare (autopilot.flare.lift, beyond the paper): trimmed with the spoilers
+# out at 0.2 (plant.spoilers), and in the sink-rate flare a Table 1 FLC on the flare's
+# sink-rate error and its rate moves them about it (S_u 0.5 of spoiler, S1_e 0.286 per ft/s,
+# S1_edot 0.057: 0.2 of spoiler per ft/s about the origin), a lift that answers a gust within
+# the spoilers' travel where the attitude takes 1.5 s; with the sink held that closely, the
+# shorter flare law tau 3.5 s aiming 5.25 ft below the runway (the same 1.5 ft/s at
+# touchdown; it was 4.5 s and 6.75 ft). On the 200 members of seed 1616 in moderate
+# turbulence: 172 pass without, 190 with direct lift, 195 with the shorter law too (landings
+# over 6 ft/s 17 -> 0, the touchdown sink 3.72 +/- 1.65 ft/s -> 1.85 +/- 0.79); on the
+# campaign's seed 2026 967 against 896 (47 -> 4 over 6 ft/s); on 100 members of seed 8 99
+# against 95.
 extends: autoland_jsbsim.yaml
 name: transport autoland, certification-style campaign
-plant: {flaps: 0.7}
+plant: {flaps: 0.7, spoilers: 0.2}
 initial: {airspeed_kcas: 151.3}
 autopilot:
   speed_kcas: 151.3
   flare:
     pitch: {su: 30.0, s1_e: 10.37, s1_edot: 7.5}
+    lift:  {su: 0.5, s1_e: 0.286, s1_edot: 0.057}
+guidance:
+  flare: {tau_s: 3.5, aim_ft: 5.25}
 environment:
   wind: {headwind_kt: 0.0, crosswind_kt: 0.0, shear: log}
   turbulence: {model: dryden, severity: light}

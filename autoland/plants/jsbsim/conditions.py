@@ -68,19 +68,23 @@ class JSBSimInitialCondition:
 class Configuration:
     """Gear (``True`` down, ``False`` up, ``None`` the model's own), flaps 0-1 (``None``:
     the profile's default, else the model's own), cg as a fraction of cbar (``None``:
-    the profile's default; only models with a cg property) and mass in lb (``None``: the
-    model's; only models whose envelope declares a mass property)."""
+    the profile's default; only models with a cg property), mass in lb (``None``: the
+    model's; only models whose envelope declares a mass property) and spoilers 0-1 in the
+    air (``None``: retracted; only models with spoilers)."""
 
     gear_down: bool | None = True
     flaps: float | None = None
     cg_frac_cbar: float | None = None
     mass_lb: float | None = None
+    spoilers: float | None = None
 
     def __post_init__(self) -> None:
         if self.mass_lb is not None and not (math.isfinite(self.mass_lb) and self.mass_lb > 0):
             raise InputError(f"mass {self.mass_lb} lb: must be a positive number")
         if self.flaps is not None and not 0.0 <= self.flaps <= 1.0:
             raise InputError(f"flaps {self.flaps}: must be 0 to 1")
+        if self.spoilers is not None and not 0.0 <= self.spoilers <= 1.0:
+            raise InputError(f"spoilers {self.spoilers}: must be 0 to 1")
         if self.cg_frac_cbar is not None and not (
                 math.isfinite(self.cg_frac_cbar) and -0.5 <= self.cg_frac_cbar <= 1.5):
             raise InputError(f"cg {self.cg_frac_cbar} (fraction of cbar) is out of range")

@@ -113,8 +113,11 @@ def trim(fdm, cache, trim_mode: int, condition: str, vt_fps: float, gamma_rad: f
 
 
 def check_configuration(fdm, cache, label: str, flaps, gear_down, cg_frac_cbar,
-                        cg_is_transport: bool) -> None:
-    """The trimmed configuration is the one asked for (flaps, gear, cg)."""
+                        cg_is_transport: bool, spoilers: float = 0.0) -> None:
+    """The trimmed configuration is the one asked for (flaps, gear, cg, spoilers 0-1)."""
+    if spoilers and abs(cache.get(P.SPOILER_POS_NORM) - spoilers) > 1e-6:
+        raise PlantError(f"{label}: spoilers {spoilers:g} requested, fcs/spoiler-pos-norm is "
+                         f"{cache.get(P.SPOILER_POS_NORM):.3f} after trim")
     if flaps is not None and abs(cache.get(P.FLAP_POS_NORM) - flaps) > 1e-3:
         raise PlantError(f"{label}: flaps {flaps:g} requested, fcs/flap-pos-norm is "
                          f"{cache.get(P.FLAP_POS_NORM):.3f} after trim (no flaps? use flaps 0 "

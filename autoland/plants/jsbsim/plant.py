@@ -216,6 +216,12 @@ class JSBSimPlant:
             cache.set(P.FLAP_CMD_NORM, flaps)
         if self.config.gear_down is not None:
             cache.set(P.GEAR_CMD_NORM, 1.0 if self.config.gear_down else 0.0)
+        self.trim_spoiler = self.config.spoilers or 0.0
+        if self.trim_spoiler:
+            if not pm.hasNode(P.SPOILER_CMD_NORM.name):
+                raise InputError(f"{self.label} has no spoilers ({P.SPOILER_CMD_NORM.name}): "
+                                 "plant.spoilers needs a model with them")
+            cache.set(P.SPOILER_CMD_NORM, self.trim_spoiler)
         self._place_and_trim(fdm, cache)
         self._start_air(cache)
         self.contacts = find_contacts(fdm, cache)
@@ -263,7 +269,8 @@ class JSBSimPlant:
         initial.trim(fdm, cache, self.trim_mode, self.condition_text(), self.trim_vt_fps,
                      self.trim_gamma_rad)
         initial.check_configuration(fdm, cache, self.label, self.flaps, self.config.gear_down,
-                                    self.cg_frac_cbar, self.profile.cg_prop is P.CG_FRAC_CBAR)
+                                    self.cg_frac_cbar, self.profile.cg_prop is P.CG_FRAC_CBAR,
+                                    self.trim_spoiler)
         if self.mass_lb is not None:
             initial.check_mass(cache, self.label, self.mass_lb)
         initial.fold_trims(cache)
@@ -302,6 +309,8 @@ class JSBSimPlant:
                  f"deg, h {ic.h_ft:g} ft above the runway", gear]
         if self.flaps is not None:
             parts.append(f"flaps {self.flaps:g}")
+        if self.trim_spoiler:
+            parts.append(f"spoilers {self.trim_spoiler:g}")
         if self.cg_frac_cbar is not None:
             parts.append(f"cg {self.cg_frac_cbar:g} cbar")
         if self.mass_lb is not None:

@@ -98,6 +98,7 @@ YAW_TRIM_CMD_NORM = Prop("fcs/yaw-trim-cmd-norm", writable=True)
 THROTTLE_CMD_NORM = Prop("fcs/throttle-cmd-norm", writable=True)  # index per engine
 FLAP_CMD_NORM = Prop("fcs/flap-cmd-norm", writable=True)
 SPOILER_CMD_NORM = Prop("fcs/spoiler-cmd-norm", writable=True)
+SPOILER_POS_NORM = Prop("fcs/spoiler-pos-norm")
 LEFT_BRAKE_CMD_NORM = Prop("fcs/left-brake-cmd-norm", writable=True)
 RIGHT_BRAKE_CMD_NORM = Prop("fcs/right-brake-cmd-norm", writable=True)
 STEER_CMD_NORM = Prop("fcs/steer-cmd-norm", writable=True)
