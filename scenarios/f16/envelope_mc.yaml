@@ -45,6 +45,11 @@
 # on the campaign's seed 2026: 948 against 930.
 extends: landing_jsbsim.yaml
 name: F-16 autoland, certification-style campaign
+description: >
+  The F-16's envelope approach: trimmed at 180 KCAS on the glide path, the cg 1500 ft above
+  the runway, wings level on the runway heading; glide path, a sink-rate flare, the throttle
+  retarded from 50 ft, touchdown, rollout on the centreline with the brakes on to a stop;
+  1000 members dispersed over the envelope.
 initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 180.0, phi_rad: 0.0, psi_rad: 0.0}
 autopilot:
   speed_kcas: 180.0

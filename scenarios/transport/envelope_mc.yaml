@@ -31,6 +31,11 @@
 # against 95.
 extends: autoland_jsbsim.yaml
 name: transport autoland, certification-style campaign
+description: >
+  The transport's envelope approach: trimmed at 151.3 KCAS with the flaps at 0.7 and the
+  spoilers out at 0.2 on the glide path, the cg 1500 ft above the runway; glide path, a
+  sink-rate flare with direct lift (the spoilers on the sink-rate error), throttle retard,
+  touchdown, rollout on the centreline to a stop; 1000 members dispersed over the envelope.
 plant: {flaps: 0.7, spoilers: 0.2}
 initial: {airspeed_kcas: 151.3}
 autopilot:
