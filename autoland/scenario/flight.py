@@ -4,6 +4,7 @@ plant, the runway, the initial condition, the simulation, the output."""
 from __future__ import annotations
 
 import difflib
+import functools
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -151,6 +152,13 @@ class LinearPlantConfig(_Strict):
         750.0, description="altitude the h column of A is measured from [ft]")
 
 
+@functools.lru_cache(maxsize=32)
+def _names_spoilers(model_file: str) -> bool:
+    """Whether the JSBSim model file reads the spoiler command (read once a file: a
+    campaign validates every member's plant)."""
+    return SPOILER_PROPERTY in Path(model_file).read_text(errors="replace")
+
+
 class JSBSimPlantConfig(_Strict):
     """A JSBSim aircraft: the project's own (``aircraft/<name>``), a stock model, or a
     user's from their own folder (``aircraft_dir``)."""
@@ -228,7 +236,7 @@ class JSBSimPlantConfig(_Strict):
             return value
         stock, folder = info.data.get("stock", False), info.data.get("aircraft_dir")
         path = aircraft_file(name, stock, Path(folder) if folder else None)
-        if SPOILER_PROPERTY not in path.read_text(errors="replace"):
+        if not _names_spoilers(str(path)):
             raise ValueError(f"{'stock ' if stock else ''}{name} has no spoilers "
                              f"({SPOILER_PROPERTY} is not in {path.name})")
         return value
