@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from autoland.plots.approach import approach_end_s, approach_figures
-from autoland.plots.facts import Case, Drawn, FigureFacts, Limit, RunwayOutline
+from autoland.plots.facts import Case, Drawn, FigureFacts, Limit, RunwayOutline, Travel
 from autoland.plots.flare import flare_figures, flare_window
 from autoland.plots.ground import ground_figures, rollout_figure, rollout_window
 from autoland.plots.lateral import lateral_figures
@@ -79,5 +79,5 @@ def draw_figures(kind: str, ts, events, facts: FigureFacts | None = None) -> lis
 
 
 __all__ = ["Case", "DRAWERS", "Drawn", "FIGURES", "FigureFacts", "LAYOUTS", "Limit",
-           "RunwayOutline", "approach_end_s", "draw_figures", "figure_sets", "flare_window",
-           "flies_lateral"]
+           "RunwayOutline", "Travel", "approach_end_s", "draw_figures", "figure_sets",
+           "flare_window", "flies_lateral"]

@@ -16,6 +16,7 @@ from autoland.plots.numbering import file_name, title
 #: Every figure has one size, so that a page lays them out in a grid without gaps.
 FIGSIZE_IN = (7.0, 4.3)
 LIMIT_STYLE = {"color": "tab:red", "ls": "--", "lw": 1.1}
+TRAVEL_STYLE = {"color": "0.3", "ls": "-.", "lw": 1.0}
 EVENT_COLOURS = {"capture": "tab:green", "flare": "tab:purple", "touchdown": "tab:red",
                  "bounce": "tab:orange", "rollout": "tab:brown", "stop": "dimgrey",
                  "gust": "tab:cyan", "excursion": "black"}
@@ -109,11 +110,45 @@ def bound(ax, limits, scales: dict[str, float], t0: float, t1: float,
             new_lo, new_hi = min(new_lo, y), max(new_hi, y)
     pad = 0.06 * (new_hi - new_lo)
     ax.set_ylim(new_lo - pad, new_hi + pad)
+    _off_scale(ax, above, below, "tab:red")
+    return words
+
+
+def _off_scale(ax, above: list[str], below: list[str], colour: str) -> None:
     for names, y, va, arrow in ((above, 0.97, "top", "\u2191"), (below, 0.03, "bottom",
                                                                    "\u2193")):
         if names:
             ax.text(0.01, y, f"{arrow} off scale: " + "; ".join(dict.fromkeys(names)),
-                    transform=ax.transAxes, va=va, ha="left", fontsize=7, color="tab:red")
+                    transform=ax.transAxes, va=va, ha="left", fontsize=7, color=colour)
+
+
+def travel_lines(ax, travel, scales: dict[str, float]) -> list[str]:
+    """Draw on ``ax`` the travel (deg) of each surface whose command column is a key of
+    ``scales`` across the whole panel, or name it at the panel's edge when it lies
+    further from the data than ``OFF_SCALE_RANGES`` (a still-air aileron a degree from
+    zero keeps its scale). Returns the surfaces' travel in words (for the caption)."""
+    y0, y1 = ax.get_ylim()
+    rng = max(y1 - y0, 1e-12)
+    lo_ok, hi_ok = y0 - OFF_SCALE_RANGES * rng, y1 + OFF_SCALE_RANGES * rng
+    new_lo, new_hi = y0, y1
+    words, above, below = [], [], []
+    for tr in travel:
+        if tr.column not in scales:
+            continue
+        words.append(tr.text)
+        first = True
+        for v in (tr.lo_deg, tr.hi_deg):
+            y = scales[tr.column] * v
+            if not lo_ok <= y <= hi_ok:
+                (above if y > hi_ok else below).append(f"{tr.surface} travel {v:g} deg")
+                continue
+            ax.axhline(y, label=f"{tr.surface} travel" if first else None, **TRAVEL_STYLE)
+            first = False
+            new_lo, new_hi = min(new_lo, y), max(new_hi, y)
+    if (new_lo, new_hi) != (y0, y1):
+        pad = 0.06 * (new_hi - new_lo)
+        ax.set_ylim(min(y0, new_lo - pad), max(y1, new_hi + pad))
+    _off_scale(ax, above, below, "0.3")
     return words
 
 
@@ -174,14 +209,18 @@ def finish(fig, axes, events, t0: float, t1: float, title: str,
     return fig
 
 
-def caption(title: str, facts, what: str, t0: float, t1: float, bounds: list[str]) -> str:
+def caption(title: str, facts, what: str, t0: float, t1: float, bounds: list[str],
+            travel: list[str] | None = None) -> str:
     """A figure's caption: its title, the aircraft and case, what it shows over which
-    interval, and the spec bounds drawn on it."""
+    interval, the spec bounds drawn on it and the surfaces' ``travel`` (words)."""
     who = facts.case.words
     text = f"{title}. {who}: {what}, {interval_text(t0, t1)}." if who else \
         f"{title}: {what}, {interval_text(t0, t1)}."
     if bounds:
         text += " Dashed red: " + "; ".join(dict.fromkeys(bounds)) + "."
+    if travel:
+        text += " Dash-dot grey: the surfaces' travel (" + "; ".join(
+            dict.fromkeys(travel)) + ")."
     return text
 
 
@@ -193,15 +232,16 @@ def sheet(key: str, facts, ts, events, t0: float, t1: float, panels, what: str,
     its units (see :func:`bound`); ``what`` says what it shows, for the caption."""
     fig, axes = new_figure(*((2, 2) if len(panels) == 4 else (len(panels), 1)))
     w = window(ts, t0, t1)
-    words = []
+    words, travel = [], []
     for ax, (draw, scales) in zip(axes, panels, strict=True):
         draw(ax, w)
         words += bound(ax, facts.limits, scales, t0, t1, facts.touchdown)
+        travel += travel_lines(ax, facts.travel, scales)
     name = title(key, facts.case.numbering)
     suffix = f" \u00b7 {facts.case.aircraft}" if facts.case.aircraft else ""
     finish(fig, axes, events, t0, t1, name + suffix, xlabel)
     return Drawn(file_name(key, facts.case.numbering), fig,
-                 caption(name, facts, what, t0, t1, words))
+                 caption(name, facts, what, t0, t1, words, travel))
 
 
 def lines(*curves, ylabel: str, zero: bool = False):
@@ -230,6 +270,6 @@ def finite(values) -> np.ndarray:
     return x[np.isfinite(x)]
 
 
-__all__ = ["DASHED", "DOTTED", "EVENT_COLOURS", "FIGSIZE_IN", "LIMIT_STYLE", "RAD_DEG", "bound",
-           "caption", "finish", "finite", "interval_text", "lines", "mark_events", "new_figure",
-           "sheet", "window"]
+__all__ = ["DASHED", "DOTTED", "EVENT_COLOURS", "FIGSIZE_IN", "LIMIT_STYLE", "RAD_DEG",
+           "TRAVEL_STYLE", "bound", "caption", "finish", "finite", "interval_text", "lines",
+           "mark_events", "new_figure", "sheet", "travel_lines", "window"]

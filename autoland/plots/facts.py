@@ -81,6 +81,25 @@ class Limit:
 
 
 @dataclass(frozen=True, slots=True)
+class Travel:
+    """A control surface's travel as drawn: the time-history ``column`` of its command
+    (deg), the ``surface`` in words and the command's ``lo_deg``/``hi_deg`` limits (the
+    plant clips the command to them)."""
+
+    column: str
+    surface: str
+    lo_deg: float
+    hi_deg: float
+
+    @property
+    def text(self) -> str:
+        """``aileron +/-20 deg`` or ``aileron -20 to 15 deg``."""
+        if self.lo_deg == -self.hi_deg:
+            return f"{self.surface} \u00b1{self.hi_deg:.4g} deg"
+        return f"{self.surface} {self.lo_deg:.4g} to {self.hi_deg:.4g} deg"
+
+
+@dataclass(frozen=True, slots=True)
 class RunwayOutline:
     """The paved runway in the runway frame (x from the threshold, y right of the
     centreline; ft), the glide path's intercept point ``gpip_ft`` past the threshold and
@@ -109,6 +128,7 @@ class FigureFacts:
     touchdown: dict | None = None
     stop_speed_kt: float | None = None
     throttle_lag_s: float | None = None
+    travel: tuple[Travel, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -121,4 +141,5 @@ class Drawn:
     caption: str
 
 
-__all__ = ["Case", "Drawn", "FigureFacts", "Limit", "NUMBERINGS", "RunwayOutline", "unit_of"]
+__all__ = ["Case", "Drawn", "FigureFacts", "Limit", "NUMBERINGS", "RunwayOutline", "Travel",
+           "unit_of"]

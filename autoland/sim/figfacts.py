@@ -8,7 +8,8 @@ import dataclasses
 
 import numpy as np
 
-from autoland.plots import Case, FigureFacts, Limit, RunwayOutline
+from autoland.plants.jsbsim.profiles import PROFILES
+from autoland.plots import Case, FigureFacts, Limit, RunwayOutline, Travel
 from autoland.specs import Spec, spec_window, window_text
 
 #: The transport's engine lag (s), eq. 11: the throttle position follows its command
@@ -32,6 +33,21 @@ def case_of(plant: dict | None) -> Case:
         return Case("F-16 on JSBSim" if own else "JSBSim's stock F-16 (its own FBW)",
                     "numbered as the paper's section IV.B", "f16")
     return Case(f"{'stock ' if stock else ''}{name} on JSBSim")
+
+
+def travel_of(plant: dict | None) -> tuple[Travel, ...]:
+    """The aileron's and rudder's command travel (deg) of a JSBSim plant section whose model
+    has a written profile (the project's and the listed stock models); none for the
+    linear model (no lateral surfaces) or a model whose profile is measured when loaded."""
+    plant = plant or {}
+    if plant.get("kind") != "jsbsim" or plant.get("aircraft_dir"):
+        return ()
+    profile = PROFILES.get((str(plant.get("aircraft")), bool(plant.get("stock"))))
+    if profile is None:
+        return ()
+    return tuple(Travel(column, surface, *getattr(profile, surface).travel_deg)
+                 for column, surface in (("aileron_cmd_deg", "aileron"),
+                                         ("rudder_cmd_deg", "rudder")))
 
 
 def spans_of(t_s: np.ndarray, mask: np.ndarray) -> tuple[tuple[float, float], ...]:
@@ -89,7 +105,9 @@ def figure_facts(run) -> FigureFacts:
         case=case, lateral=(sc.get("autopilot") or {}).get("lateral") is not None,
         runway=runway, limits=limits, touchdown=run.touchdown,
         stop_speed_kt=rollout.get("stop_speed_kt"),
-        throttle_lag_s=TRANSPORT_THROTTLE_LAG_S if case.numbering == "transport" else None)
+        throttle_lag_s=TRANSPORT_THROTTLE_LAG_S if case.numbering == "transport" else None,
+        travel=travel_of(plant))
 
 
-__all__ = ["TRANSPORT_THROTTLE_LAG_S", "case_of", "figure_facts", "spans_of"]
+__all__ = ["TRANSPORT_THROTTLE_LAG_S", "case_of", "figure_facts", "spans_of",
+           "travel_of"]

@@ -220,3 +220,61 @@ def test_a_rebuild_removes_the_figures_no_longer_drawn(glide, tmp_path):
     write_run(glide, tmp_path)
     write_figures(glide, tmp_path, kind="glide", fmt="svg")
     assert not list(tmp_path.glob("*.png")) and len(list(tmp_path.glob("*.svg"))) == 6
+
+
+def _lateral_history(aileron_deg, rudder_deg):
+    import pandas as pd
+
+    t = np.arange(len(aileron_deg)) * 0.1
+    zero = np.zeros_like(t)
+    return pd.DataFrame({"t_s": t, "phi_rad": zero, "phi_cmd_rad": zero, "psi_rad": zero,
+                         "beta_rad": zero, "p_rps": zero, "q_rps": zero, "r_rps": zero,
+                         "aileron_cmd_deg": aileron_deg, "rudder_cmd_deg": rudder_deg})
+
+
+def test_the_surfaces_travel_is_drawn_where_the_command_nears_it_and_named_where_far():
+    from autoland.plots import Case, FigureFacts, Travel
+    from autoland.plots.lateral import lateral_figures
+
+    n = 200
+    swing = 15.0 * np.sin(np.linspace(0.0, 6.0 * math.pi, n))     # within 2 ranges of 20
+    ts = _lateral_history(swing, 0.5 * np.sin(np.linspace(0.0, 4.0, n)))
+    facts = FigureFacts(case=Case("Transport on JSBSim"), lateral=True,
+                        travel=(Travel("aileron_cmd_deg", "aileron", -20.0, 20.0),
+                                Travel("rudder_cmd_deg", "rudder", -25.0, 25.0)))
+    fig = next(d for d in lateral_figures(ts, [], facts) if d.name == "aileron_rudder")
+    aileron, rudder = fig.figure.axes
+    drawn = [ln for ln in aileron.lines if ln.get_linestyle() == "-."]
+    assert sorted(float(ln.get_ydata()[0]) for ln in drawn) == [-20.0, 20.0]
+    assert [ln.get_label() for ln in drawn][0] == "aileron travel"
+    lo, hi = aileron.get_ylim()
+    assert lo < -20.0 and hi > 20.0                            # both lines inside the panel
+    assert not [ln for ln in rudder.lines if ln.get_linestyle() == "-."]   # 50 ranges away
+    assert [t.get_text() for t in rudder.texts] == ["\u2191 off scale: rudder travel 25 deg",
+                                                    "\u2193 off scale: rudder travel -25 deg"]
+    assert rudder.get_ylim()[1] < 2.0                          # the curve keeps its scale
+    assert "Dash-dot grey: the surfaces' travel (aileron \u00b120 deg; rudder \u00b125 deg)." \
+        in fig.caption
+
+
+def test_the_travel_is_the_plant_profiles_and_only_where_one_is_written():
+    from autoland.plants.jsbsim.profiles import PROFILES
+    from autoland.sim.figfacts import travel_of
+
+    for name, stock in (("transport", False), ("f16", False), ("c172x", True)):
+        p = PROFILES[(name, stock)]
+        got = {t.column: (t.lo_deg, t.hi_deg) for t in
+               travel_of({"kind": "jsbsim", "aircraft": name, "stock": stock})}
+        assert got == {"aileron_cmd_deg": p.aileron.travel_deg,
+                       "rudder_cmd_deg": p.rudder.travel_deg}
+    assert travel_of({"kind": "jsbsim", "aircraft": "transport"})[0].text == "aileron \u00b120 deg"
+    c172 = travel_of({"kind": "jsbsim", "aircraft": "c172x", "stock": True})[0]
+    assert c172.text == "aileron -20 to 15 deg"                     # asymmetric
+    assert travel_of({"kind": "linear"}) == ()
+    assert travel_of({"kind": "jsbsim", "aircraft": "f16", "aircraft_dir": "/models"}) == ()
+    assert travel_of({"kind": "jsbsim", "aircraft": "glider", "stock": True}) == ()
+
+
+def test_the_f16_aileron_and_rudder_figure_states_their_travel(f16_figures):
+    caption = f16_figures["fig24_aileron_rudder"].caption
+    assert "the surfaces' travel (aileron \u00b121.5 deg; rudder \u00b130 deg)" in caption
