@@ -17,7 +17,7 @@ autopilot:
       pitch: {kp: -300.3, ki: 0.0, kd: -300.3, u_max: 14.99}
       deviation: {kp: -0.1719, ki: -0.004, kd: -0.3439, u_max: 3.987}
     flare:
-      pitch: {kp: -435.5, ki: 0.0, kd: -315.0, u_max: 26.0}
+      pitch: {kp: -435.5, ki: 0.0, kd: -210.0, u_max: 26.0}
       deviation: {kp: -1.229, ki: -0.4299, kd: -0.6867, u_max: 6.135}
       lift: {kp: -0.2002, ki: 0.0, kd: -0.0399, u_max: 0.4333}
     speed: {kp: -0.03994, ki: -0.002, kd: -0.126, u_max: 0.78}

@@ -98,8 +98,9 @@ def _touchdown_sinks(design_text: str, tmp_path) -> list[float]:
 
 
 def test_the_campaigns_hardest_landings_without_it_land_at_most_70_percent_as_hard(tmp_path):
-    before = (NO_SPOILERS + "guidance:\n  flare: {tau_s: 4.5, aim_ft: 6.75}\n"
-              "autopilot:\n  flare: {lift: null}\n  lateral: {decrab_sideslip_max_deg: 2.5}\n")
+    before = (NO_SPOILERS + "guidance:\n  flare: {tau_s: 4.5, aim_ft: 6.75, pitch_min_deg: null}\n"
+              "autopilot:\n  flare: {lift: null, pitch: {s1_edot: 7.5}}\n"
+              "  lateral: {decrab_sideslip_max_deg: 2.5}\n")
     without = _touchdown_sinks(before, tmp_path)
     assert min(without) > 9.5, without           # the design before direct lift
     with_lift = _touchdown_sinks("", tmp_path)

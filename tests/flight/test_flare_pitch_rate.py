@@ -1,0 +1,90 @@
+"""The transport's envelope flare: its pitch FLC at S1_edot 5 with the attitude command
+never under 2.5 deg (scenarios/transport/envelope_mc.yaml).
+
+Table 1's surface is flat, near zero, where the attitude error is large and the pitch is
+already moving towards it, so the FLC brings a 2-3 deg attitude error in at a rate set by
+S1_edot: its output crosses zero at 0.25 / S1_edot rad/s (the normalized rate -0.25).
+Checked on the FLC itself, then in flight: the three hardest landings of 500 members in
+moderate turbulence (the campaign's dispersions, seed 1717) with the former S1_edot 7.5
+land under 6 ft/s with the design, and the member that touched down nose-low with
+S1_edot 5 and no floor keeps its pitch above 0 with the floor.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+from scipy.optimize import brentq
+
+from autoland.fuzzy import FuzzyPD
+from autoland.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+DESIGN = ROOT / "scenarios" / "transport" / "envelope_mc.yaml"
+MODERATE = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"
+            "    environment.turbulence.severity: {choice: [moderate]}\n")
+#: The hardest landings of those 500 with S1_edot 7.5 and no floor (9.6, 7.8, 7.2 ft/s).
+HARD = (131, 161, 245)
+#: Nose-low (-0.18 deg) with S1_edot 5 and no floor, after a float at 3 ft.
+NOSE_LOW = 415
+
+
+def _ride_rate_dps(flare_pitch, error_deg: float) -> float:
+    """The pitch rate (deg/s) at which the pitch FLC's output crosses zero for an
+    attitude error ``error_deg`` below the command."""
+    flc = FuzzyPD(flare_pitch.s1_e, flare_pitch.s1_edot, flare_pitch.su)
+    e = math.radians(error_deg)
+    return math.degrees(brentq(lambda q: flc(e, -q), 0.0, 0.1, xtol=1e-12))
+
+
+def test_the_pitch_flc_flies_a_large_error_at_a_rate_set_by_s1_edot():
+    pitch = load_scenario(DESIGN).autopilot.flare.pitch
+    assert pitch.s1_edot == 5.0
+    former = pitch.model_copy(update={"s1_edot": 7.5})
+    for error_deg in (2.0, 2.5, 3.0):
+        now, before = _ride_rate_dps(pitch, error_deg), _ride_rate_dps(former, error_deg)
+        assert now / before == pytest.approx(1.5, rel=0.05)       # the ratio of the S1_edots
+        assert now == pytest.approx(math.degrees(0.25 / 5.0), rel=1e-9)     # 2.9 deg/s
+    flc = FuzzyPD(1.0, 1.0, 1.0)
+    assert abs(flc(0.6, -0.2)) < 0.1 < abs(flc(0.6, 0.0))       # the flat of the surface
+
+
+@pytest.fixture(scope="module")
+def members(tmp_path_factory):
+    from autoland.batch.montecarlo import load_campaign
+    from autoland.sim.build import simulate
+
+    path = tmp_path_factory.mktemp("flare_pitch") / "moderate.yaml"
+    path.write_text(f"extends: {DESIGN}\n" + MODERATE)
+    _, camp = load_campaign(path)
+    out = {}
+    for i in (*HARD, NOSE_LOW):
+        sc = camp.member(i).scenario
+        ap, fl = sc.autopilot, sc.guidance.flare
+        former = ap.flare.model_copy(update={"pitch": ap.flare.pitch.model_copy(
+            update={"s1_edot": 7.5})})
+        no_floor = sc.guidance.model_copy(update={"flare": fl.model_copy(
+            update={"pitch_min_deg": None})})
+        before = sc.model_copy(update={"autopilot": ap.model_copy(update={"flare": former}),
+                                       "guidance": no_floor})
+        runs = {"design": simulate(sc), "before": simulate(before)}
+        if i == NOSE_LOW:
+            runs["no floor"] = simulate(sc.model_copy(update={"guidance": no_floor}))
+        out[i] = runs
+    return out
+
+
+def test_the_hardest_landings_land_under_6_ft_s(members):
+    for i in HARD:
+        before = members[i]["before"].touchdown["sink_rate_fps"]
+        now = members[i]["design"].touchdown["sink_rate_fps"]
+        assert before > 6.0 and now < 5.5, (i, before, now)
+        assert members[i]["design"].passed, i
+
+
+def test_the_floor_keeps_the_nose_up_after_a_float(members):
+    runs = members[NOSE_LOW]
+    assert runs["no floor"].touchdown["pitch_deg"] < 0.0
+    assert runs["design"].touchdown["pitch_deg"] > 0.0 and runs["design"].passed
