@@ -276,7 +276,7 @@ def _flare_sink(w):
         ff = m.gamma_cmd_rad - math.asin(max(-1.0, min(1.0, m.hdot_ref_fps / s.vt_fps)))
     cmd = min(ap.flare_pitch_max_rad, max(floor, m.theta_ref_rad + m.dtheta_rad + ff))
     if 0.0 <= ap.flare_hold_height_ft and s.h_ft <= ap.flare_hold_height_ft and tf_s > 0.0:
-        cmd = min(cmd, m.theta_cmd_rad)
+        cmd = max(min(cmd, m.theta_cmd_rad), min(ap.flare_hold_pitch_min_rad, m.theta_cmd_rad))
     m.theta_cmd_rad = cmd
     m.de1_deg = controllers.output(w.ctl[C_FLARE_PITCH], m.theta_cmd_rad - s.theta_rad,
                                    -s.q_rps)

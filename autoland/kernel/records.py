@@ -108,6 +108,8 @@ AUTOPILOT = _dtype((
     ("flare_pitch_max_rad", F8, "its ceiling [rad] (inf: none)"),
     ("flare_hold_height_ft", F8, "sink-rate flare: below this wheel height the attitude "
      "command rises no more [ft] (-1: never)"),
+    ("flare_hold_pitch_min_rad", F8, "sink-rate flare: below the hold height the "
+     "attitude command falls no lower than this [rad] (-inf: no limit)"),
     ("flare_feedforward", F8, "sink-rate flare: the attitude command carries the law's "
      "path-angle change since entry (0/1)"),
     ("retard_height_ft", F8, "the throttle retards to idle from this wheel height [ft] "

@@ -109,6 +109,11 @@ class FlareConfig(_Strict):
         None, description="law sink_rate: below this wheel height the attitude command "
         "rises no more, so the wheels meet the runway without a pitch rate that raises the "
         "lift as they do; default: it rises to the touchdown")
+    hold_pitch_min_deg: Annotated[float, Field(ge=-20.0, le=30.0)] | None = Field(
+        None, description="law sink_rate, with hold_height_ft: below that height the "
+        "attitude command falls no lower than this [deg] (nor rises to it: a command "
+        "already under it stays), so a float in the last feet is not flown out nose first; "
+        "default: it may fall to the floor pitch_min_deg")
     pitch_max_deg: Annotated[float, Field(ge=-20.0, le=30.0)] | None = Field(
         None, description="law sink_rate: its ceiling [deg] (short of a tail strike); "
         "default none")
@@ -127,6 +132,13 @@ class FlareConfig(_Strict):
         None, description="in the retard, once the airspeed is this far below the command "
         "[kt], the velocity FLC's throttle is kept where it asks for more (a speed floor: "
         "the lift is not lost to a tailwind gust or a shear); default: none")
+
+    @model_validator(mode="after")
+    def _hold_floor_needs_the_hold(self):
+        if self.hold_pitch_min_deg is not None and self.hold_height_ft is None:
+            raise ValueError("hold_pitch_min_deg acts below hold_height_ft: give "
+                             "hold_height_ft too")
+        return self
 
 
 class GuidanceConfig(_Strict):

@@ -192,6 +192,8 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         "flare_pitch_max_rad": math.radians(fl.pitch_max_deg) if fl is not None
         and fl.pitch_max_deg is not None else math.inf,
         "flare_feedforward": fl is not None and fl.feedforward,
+        "flare_hold_pitch_min_rad": math.radians(fl.hold_pitch_min_deg) if fl is not None
+        and fl.hold_pitch_min_deg is not None else -math.inf,
         "flare_hold_height_ft": fl.hold_height_ft if fl is not None
         and fl.hold_height_ft is not None else -1.0,
         "retard_height_ft": fl.retard_height_ft if fl is not None

@@ -56,26 +56,27 @@
 # at full aileron). On those 500 members: 497 against 496 (the hardest landings 11.4, 9.6,
 # 8.7, 6.4 ft/s -> 9.6, 7.8, 7.2, 5.3; the lowest pitch 0.1 -> 0.8 deg); 0.4: 497 (9.3,
 # 7.7, 7.0, 5.4), not taken.
-# The flare's pitch FLC at S1_edot 5 (it was 7.5), its command never below 2.5 deg
-# (guidance.flare.pitch_min_deg; reached from the entry attitude at 2 deg/s): Table 1's
-# surface is flat, near zero, where the attitude error is large and the pitch is already
-# moving towards it (e 0.6, edot -0.2 normalized: -0.07), so the FLC brings a 2-3 deg
-# attitude error in at 0.25 / S1_edot rad/s (its output crosses zero there): 1.9
-# deg/s at 7.5, 2.9 at 5.
-# The hard landings were downdrafts and lost gusts in the last 60 ft with the spoilers
-# fully back and the attitude 3-6 deg under its command, rising at 1.5-1.9 deg/s. The
-# faster attitude pitches the nose down faster too, after a balloon: hence the floor. On
-# the 500 members of seed 1717 in moderate turbulence: 500 pass against 497 (the hardest
-# landings 9.6, 7.8, 7.2 ft/s -> 5.3, 4.9, 4.8; the lowest pitch 0.8 -> 0.35 deg);
-# S1_edot 6 498, 5.5 498 (2 over 6 ft/s each), 5 without the floor 499 (one touchdown at
-# -0.18 deg of pitch after a float), with the floor at 2 deg 499 (-0.11), 4 499 (-0.5).
+# The flare's pitch FLC at S1_edot 5 (it was 7.5), and below the hold height its command
+# falling no lower than 2.5 deg (guidance.flare.hold_pitch_min_deg): Table 1's surface is
+# flat, near zero, where the attitude error is large and the pitch is already moving
+# towards it (e 0.6, edot -0.2 normalized: -0.07), so the FLC brings a 2-3 deg attitude
+# error in at 0.25 / S1_edot rad/s (its output crosses zero there): 1.9 deg/s at 7.5, 2.9
+# at 5. The hard landings were downdrafts and lost gusts in the last 60 ft with the
+# spoilers fully back and the attitude 3-6 deg under its command, rising at 1.5-1.9 deg/s.
+# The faster attitude also pitches the nose down faster after a float in the last feet:
+# hence the hold's floor. On the 500 members of seed 1717 in moderate turbulence: 500 pass
+# against 497 (the hardest landings 9.6, 7.8, 7.2 ft/s -> 5.6, 5.4, 5.0; the lowest pitch
+# 0.8 -> 0.33 deg); S1_edot 6 498, 5.5 498 (2 over 6 ft/s each), 5 without the floor 499
+# (one touchdown at -0.18 deg of pitch after a float at 3 ft), 4 499 (-0.5). A floor over
+# the whole flare (guidance.flare.pitch_min_deg 2.5) passed those 500 too but held a float
+# at 8 ft nose-up: 2865 ft past the threshold at cg 0.40 (seed 4242, member 61).
 extends: autoland_jsbsim.yaml
 name: transport autoland, certification-style campaign
 description: >
   The transport's envelope approach: trimmed at 151.3 KCAS with the flaps at 0.7 and the
   spoilers out at 0.3 on the glide path (moving with the ailerons: roll spoilers), the cg
   1500 ft above the runway; glide path, a sink-rate flare with direct lift (the spoilers on
-  the sink-rate error), the attitude held in the last 4 ft and never under 2.5 deg, throttle
+  the sink-rate error), the attitude held in the last 4 ft, not under 2.5 deg, throttle
   retard, touchdown, rollout on the centreline to a stop; 1000 members dispersed over the
   envelope.
 plant: {flaps: 0.7, spoilers: 0.3, roll_spoilers: 0.3}
@@ -87,7 +88,7 @@ autopilot:
     lift:  {su: 0.5, s1_e: 0.286, s1_edot: 0.057}
   lateral: {decrab_sideslip_max_deg: 1.0}
 guidance:
-  flare: {tau_s: 3.5, aim_ft: 5.25, hold_height_ft: 4.0, pitch_min_deg: 2.5}
+  flare: {tau_s: 3.5, aim_ft: 5.25, hold_height_ft: 4.0, hold_pitch_min_deg: 2.5}
 environment:
   wind: {headwind_kt: 0.0, crosswind_kt: 0.0, shear: log}
   turbulence: {model: dryden, severity: light}

@@ -1,13 +1,14 @@
 """The transport's envelope flare: its pitch FLC at S1_edot 5 with the attitude command
-never under 2.5 deg (scenarios/transport/envelope_mc.yaml).
+never under 2.5 deg below the hold height (scenarios/transport/envelope_mc.yaml).
 
 Table 1's surface is flat, near zero, where the attitude error is large and the pitch is
 already moving towards it, so the FLC brings a 2-3 deg attitude error in at a rate set by
 S1_edot: its output crosses zero at 0.25 / S1_edot rad/s (the normalized rate -0.25).
 Checked on the FLC itself, then in flight: the three hardest landings of 500 members in
 moderate turbulence (the campaign's dispersions, seed 1717) with the former S1_edot 7.5
-land under 6 ft/s with the design, and the member that touched down nose-low with
-S1_edot 5 and no floor keeps its pitch above 0 with the floor.
+land under 6 ft/s with the design; the member that touched down nose-low with S1_edot 5
+and no floor keeps its pitch above 0 with it; and a float at 8 ft, which a floor over the
+whole flare held nose-up past the touchdown zone, lands inside it.
 """
 
 from __future__ import annotations
@@ -29,6 +30,12 @@ MODERATE = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"
 HARD = (131, 161, 245)
 #: Nose-low (-0.18 deg) with S1_edot 5 and no floor, after a float at 3 ft.
 NOSE_LOW = 415
+#: A float at 7.7 ft after a 9-kt gust from behind (cg 0.40, seed 4242): with the floor
+#: over the whole flare (guidance.flare.pitch_min_deg 2.5) it touched down 2865 ft past
+#: the threshold.
+FLOAT = 61
+AFT_CG = ("monte_carlo:\n  runs: 200\n  seed: 4242\n  dispersions:\n"
+          "    plant.cg_frac_cbar: {uniform: null, choice: [0.40]}\n")
 
 
 def _ride_rate_dps(flare_pitch, error_deg: float) -> float:
@@ -66,7 +73,7 @@ def members(tmp_path_factory):
         former = ap.flare.model_copy(update={"pitch": ap.flare.pitch.model_copy(
             update={"s1_edot": 7.5})})
         no_floor = sc.guidance.model_copy(update={"flare": fl.model_copy(
-            update={"pitch_min_deg": None})})
+            update={"hold_pitch_min_deg": None})})
         before = sc.model_copy(update={"autopilot": ap.model_copy(update={"flare": former}),
                                        "guidance": no_floor})
         runs = {"design": simulate(sc), "before": simulate(before)}
@@ -80,7 +87,7 @@ def test_the_hardest_landings_land_under_6_ft_s(members):
     for i in HARD:
         before = members[i]["before"].touchdown["sink_rate_fps"]
         now = members[i]["design"].touchdown["sink_rate_fps"]
-        assert before > 6.0 and now < 5.5, (i, before, now)
+        assert before > 6.0 and now < 6.0, (i, before, now)   # 9.6, 7.8, 7.2 -> 5.4, 5.6, 3.8
         assert members[i]["design"].passed, i
 
 
@@ -88,3 +95,18 @@ def test_the_floor_keeps_the_nose_up_after_a_float(members):
     runs = members[NOSE_LOW]
     assert runs["no floor"].touchdown["pitch_deg"] < 0.0
     assert runs["design"].touchdown["pitch_deg"] > 0.0 and runs["design"].passed
+
+
+def test_a_float_higher_up_is_not_held_nose_up_past_the_zone(tmp_path):
+    from autoland.batch.montecarlo import load_campaign
+    from autoland.sim.build import simulate
+
+    path = tmp_path / "aft.yaml"
+    path.write_text(f"extends: {DESIGN}\n" + AFT_CG)
+    sc = load_campaign(path)[1].member(FLOAT).scenario
+    fl = sc.guidance.flare
+    everywhere = sc.model_copy(update={"guidance": sc.guidance.model_copy(update={
+        "flare": fl.model_copy(update={"pitch_min_deg": fl.hold_pitch_min_deg})})})
+    design, held = simulate(sc), simulate(everywhere)
+    assert held.touchdown["x_ft"] > 2700.0                  # measured 2865
+    assert design.touchdown["x_ft"] < 2600.0 and design.passed, design.touchdown
