@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 from scipy.optimize import brentq
 
@@ -110,3 +111,21 @@ def test_a_float_higher_up_is_not_held_nose_up_past_the_zone(tmp_path):
     design, held = simulate(sc), simulate(everywhere)
     assert held.touchdown["x_ft"] > 2700.0                  # measured 2865
     assert design.touchdown["x_ft"] < 2600.0 and design.passed, design.touchdown
+
+
+def test_below_the_hold_height_the_command_neither_rises_nor_falls_under_the_floor(members):
+    floor = math.radians(load_scenario(DESIGN).guidance.flare.hold_pitch_min_deg)
+    for key in ("design", "no floor"):
+        run = members[NOSE_LOW][key]
+        ts = run.timeseries
+        air = ts[(ts.t_s < run.touchdown["t_s"]) & (ts.phase == "flare")]
+        held = air.h_ft.to_numpy() <= 4.0
+        cmd = air.theta_cmd_rad.to_numpy()
+        first = int(np.argmax(held))
+        assert held[first:].all() and len(cmd) - first > 50
+        assert np.all(np.diff(cmd[first - 1:]) <= 0.0)                 # it never rises
+        lowest = cmd[first:].min()
+        if key == "design":
+            assert lowest >= min(floor, cmd[first - 1]) - 1e-12
+        else:
+            assert lowest < floor - math.radians(0.5)                 # it fell to 1.86 deg
