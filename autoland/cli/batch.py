@@ -212,12 +212,14 @@ def _print_result(plan, result, out: Path) -> None:
             pt = paper_target(members)
             click.echo(f"  the paper's target, sink rate < 2 ft/s at touchdown: "
                        f"{pt.count}/{pt.runs} = {pt.share:.3g}")
-        for s in campaign_statistics(members, src.nominal.specs):
+        stats = campaign_statistics(members, src.nominal.specs)
+        width = max((len(s.name) for s in stats), default=0)
+        for s in stats:
             tail_text = f"{s.p_tail:.2g}" if s.p_tail is not None else "n/a"
             normal = f"{s.p_normal_runs:.2g}" if s.p_normal_runs is not None else "n/a"
             count = f"{s.beyond}+{s.missing} missing/{s.runs}" if s.missing else \
                 f"{s.beyond}/{s.runs}"
-            click.echo(f"  {s.name[:30]:<30} {s.bound:<14} {count:>20}  "
+            click.echo(f"  {s.name:<{width}} {s.bound:<14} {count:>20}  "
                        f"tail {tail_text:>8}  normal {normal:>8}")
     verdict = "PASSED" if result.passed else ("INCOMPLETE" if result.interrupted or
                                               result.aborted else "FAILED")
