@@ -1,8 +1,10 @@
 """A design flown with a few keys changed: the scenario ``extends`` the design and adds
-``body`` (YAML), written to ``tmp_path``; the run must fly (status ok)."""
+``body`` (YAML), written to ``tmp_path``; the run must fly (status ok). And members of a
+campaign over a design, for the flight tests that fly the members a change was made for."""
 
 from pathlib import Path
 
+from autoland.batch.montecarlo import load_campaign
 from autoland.scenario import load_scenario
 from autoland.sim.build import simulate
 
@@ -14,3 +16,18 @@ def fly_variant(tmp_path: Path, design: Path, name: str, body: str):
     run = simulate(load_scenario(p))
     assert run.status == "ok", run.reason
     return run
+
+
+#: The campaign's dispersions in moderate turbulence only, 500 members of seed 1717: the
+#: members the envelope designs' choices were made on.
+MODERATE_1717 = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"
+                 "    environment.turbulence.severity: {choice: [moderate]}\n")
+
+
+def campaign_members(tmp_path: Path, design: Path, body: str, ids) -> dict:
+    """The scenarios of members ``ids`` of the campaign that extends ``design`` with
+    ``body`` (its ``monte_carlo`` section), by member index."""
+    p = tmp_path / "campaign.yaml"
+    p.write_text(f"extends: {design}\n{body}")
+    _, camp = load_campaign(p)
+    return {i: camp.member(i).scenario for i in ids}

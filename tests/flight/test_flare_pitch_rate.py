@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from flight_variant import MODERATE_1717, campaign_members
 from scipy.optimize import brentq
 
 from autoland.fuzzy import FuzzyPD
@@ -25,8 +26,6 @@ from autoland.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 DESIGN = ROOT / "scenarios" / "transport" / "envelope_mc.yaml"
-MODERATE = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"
-            "    environment.turbulence.severity: {choice: [moderate]}\n")
 #: The hardest landings of those 500 with S1_edot 7.5 and no floor (9.6, 7.8, 7.2 ft/s).
 HARD = (131, 161, 245)
 #: Nose-low (-0.18 deg) with S1_edot 5 and no floor, after a float at 3 ft.
@@ -61,15 +60,11 @@ def test_the_pitch_flc_flies_a_large_error_at_a_rate_set_by_s1_edot():
 
 @pytest.fixture(scope="module")
 def members(tmp_path_factory):
-    from autoland.batch.montecarlo import load_campaign
     from autoland.sim.build import simulate
 
-    path = tmp_path_factory.mktemp("flare_pitch") / "moderate.yaml"
-    path.write_text(f"extends: {DESIGN}\n" + MODERATE)
-    _, camp = load_campaign(path)
     out = {}
-    for i in (*HARD, NOSE_LOW):
-        sc = camp.member(i).scenario
+    for i, sc in campaign_members(tmp_path_factory.mktemp("flare_pitch"), DESIGN,
+                                  MODERATE_1717, (*HARD, NOSE_LOW)).items():
         ap, fl = sc.autopilot, sc.guidance.flare
         former = ap.flare.model_copy(update={"pitch": ap.flare.pitch.model_copy(
             update={"s1_edot": 7.5})})
@@ -99,12 +94,9 @@ def test_the_floor_keeps_the_nose_up_after_a_float(members):
 
 
 def test_a_float_higher_up_is_not_held_nose_up_past_the_zone(tmp_path):
-    from autoland.batch.montecarlo import load_campaign
     from autoland.sim.build import simulate
 
-    path = tmp_path / "aft.yaml"
-    path.write_text(f"extends: {DESIGN}\n" + AFT_CG)
-    sc = load_campaign(path)[1].member(FLOAT).scenario
+    sc = campaign_members(tmp_path, DESIGN, AFT_CG, (FLOAT,))[FLOAT]
     fl = sc.guidance.flare
     everywhere = sc.model_copy(update={"guidance": sc.guidance.model_copy(update={
         "flare": fl.model_copy(update={"pitch_min_deg": fl.hold_pitch_min_deg})})})

@@ -110,21 +110,17 @@ def test_without_the_gain_the_spoilers_stay_symmetric():
 #: the lateral specs with the design less its roll spoilers (offset, bank, rollout; the
 #: ailerons at their 20-deg stop for much of the last 100 ft).
 LATERAL = (53, 152, 160, 313, 317)
-MODERATE = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"
-            "    environment.turbulence.severity: {choice: [moderate]}\n")
 
 
 @pytest.fixture(scope="module")
 def members(tmp_path_factory):
-    from autoland.batch.montecarlo import load_campaign
+    from flight_variant import MODERATE_1717, campaign_members
+
     from autoland.sim.build import simulate
 
-    path = tmp_path_factory.mktemp("roll_spoilers") / "moderate.yaml"
-    path.write_text(f"extends: {DESIGN}\n" + MODERATE)
-    _, camp = load_campaign(path)
     out = {}
-    for i in LATERAL:
-        sc = camp.member(i).scenario
+    for i, sc in campaign_members(tmp_path_factory.mktemp("roll_spoilers"), DESIGN,
+                                  MODERATE_1717, LATERAL).items():
         without = sc.model_copy(update={"plant": sc.plant.model_copy(
             update={"roll_spoilers": None})})
         out[i] = {"with": simulate(sc), "without": simulate(without)}
