@@ -65,9 +65,7 @@ def bound(ax, limits, scales: dict[str, float], t0: float, t1: float,
     bounds in words (for the caption)."""
     ax.relim()
     ax.autoscale_view()
-    y0, y1 = ax.get_ylim()
-    rng = max(y1 - y0, 1e-12)
-    lo_ok, hi_ok = y0 - OFF_SCALE_RANGES * rng, y1 + OFF_SCALE_RANGES * rng
+    y0, y1, lo_ok, hi_ok = _in_reach(ax)
     new_lo, new_hi = y0, y1
     words, above, below = [], [], []
     bar = 0.02 * (t1 - t0)
@@ -114,6 +112,14 @@ def bound(ax, limits, scales: dict[str, float], t0: float, t1: float,
     return words
 
 
+def _in_reach(ax) -> tuple[float, float, float, float]:
+    """The panel's y limits and the band a line may be drawn in (``OFF_SCALE_RANGES``
+    ranges beyond them either way)."""
+    y0, y1 = ax.get_ylim()
+    rng = max(y1 - y0, 1e-12)
+    return y0, y1, y0 - OFF_SCALE_RANGES * rng, y1 + OFF_SCALE_RANGES * rng
+
+
 def _off_scale(ax, above: list[str], below: list[str], colour: str) -> None:
     for names, y, va, arrow in ((above, 0.97, "top", "\u2191"), (below, 0.03, "bottom",
                                                                    "\u2193")):
@@ -127,9 +133,7 @@ def travel_lines(ax, travel, scales: dict[str, float]) -> list[str]:
     ``scales`` across the whole panel, or name it at the panel's edge when it lies
     further from the data than ``OFF_SCALE_RANGES`` (a still-air aileron a degree from
     zero keeps its scale). Returns the surfaces' travel in words (for the caption)."""
-    y0, y1 = ax.get_ylim()
-    rng = max(y1 - y0, 1e-12)
-    lo_ok, hi_ok = y0 - OFF_SCALE_RANGES * rng, y1 + OFF_SCALE_RANGES * rng
+    y0, y1, lo_ok, hi_ok = _in_reach(ax)
     new_lo, new_hi = y0, y1
     words, above, below = [], [], []
     for tr in travel:
