@@ -48,14 +48,13 @@ from autoland.scenario.flight import (  # noqa: F401
     FlareConfig,
     GuidanceConfig,
     InitialConfig,
-    JSBSimPlantConfig,
-    LinearPlantConfig,
     OutputConfig,
     RolloutConfig,
     RunwayConfig,
     SimConfig,
 )
 from autoland.scenario.keys import dispersion_key_problem
+from autoland.scenario.plant import JSBSimPlantConfig, LinearPlantConfig
 from autoland.scenario.quantities import spec_problem, window_problem
 from autoland.spec_defaults import CLASSES, default_specs, with_defaults
 
