@@ -3,7 +3,8 @@
 :mod:`~autoland.kernel.layout` declares the records (workspace, state, commands,
 controllers, log row, events); :mod:`~autoland.kernel.controllers` is the switched fuzzy
 PD controller and the PID, :mod:`~autoland.kernel.autopilot` and
-:mod:`~autoland.kernel.lateral` the autopilot with its phases and flare,
+:mod:`~autoland.kernel.lateral` the autopilot with its phases and flare (the throttle in
+:mod:`~autoland.kernel.throttle`, the sink-rate flare in :mod:`~autoland.kernel.flare_sink`),
 :mod:`~autoland.kernel.frame` the loop's logic (touchdown, bounces, log row, stop,
 divergence), :mod:`~autoland.kernel.jsbsim` and :mod:`~autoland.kernel.linear` the plants'
 states and commands, :mod:`~autoland.kernel.run` the frames the drivers call. With

@@ -1,5 +1,7 @@
 """The paper's autopilot (Fig. 4): pitch, deviation and velocity FLCs, the phases, the flare
-law, and the ground, with the lateral autopilot (:mod:`autoland.kernel.lateral`).
+law, and the ground, with the lateral autopilot (:mod:`autoland.kernel.lateral`), the
+throttle (:mod:`autoland.kernel.throttle`) and the sink-rate flare
+(:mod:`autoland.kernel.flare_sink`).
 
 Elevator (+ trailing edge down, nose down): delta_e = delta_e1 + delta_e2 added to the
 trim elevator. delta_e1 is the pitch FLC's (e = theta_cmd - theta, edot = -q, the
@@ -42,7 +44,7 @@ from numba import njit
 
 from autoland.guidance import flare as flare_law
 from autoland.guidance.glidepath import deviation_rate_fps
-from autoland.kernel import controllers, lateral
+from autoland.kernel import controllers, flare_sink, lateral
 from autoland.kernel.events import event
 from autoland.kernel.layout import (
     C_FLARE_DEV,
@@ -63,33 +65,12 @@ from autoland.kernel.layout import (
     EV_ROLLOUT,
     EV_STOP,
     FLARE,
-    FLARE_FLOOR_RATE_RPS,
     GROUP_AUTOPILOT,
     ROLLOUT,
-    SINK_RATE_FILTER_S,
     TOUCHDOWN,
     TRACK,
 )
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def airspeed_fps(w):
-    """The airspeed the velocity FLC holds (ft/s): calibrated with ``speed_on_cas`` (the
-    true airspeed where the plant gives none), else true."""
-    s = w.cur
-    if w.ap.speed_on_cas != 0.0 and s.vc_fps == s.vc_fps:
-        return s.vc_fps
-    return s.vt_fps
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def airspeed_rate_fps2(w):
-    """Its rate (ft/s^2): the true airspeed's, scaled by CAS/TAS for the calibrated one
-    (the density's own change over a frame is left out)."""
-    s = w.cur
-    if w.ap.speed_on_cas != 0.0 and s.vc_fps == s.vc_fps and s.vt_fps > 0.0:
-        return s.vtdot_fps2 * (s.vc_fps / s.vt_fps)
-    return s.vtdot_fps2
+from autoland.kernel.throttle import throttle
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -245,73 +226,6 @@ def _slewed(w, elevator_deg):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _flare_sink(w):
-    """The sink-rate flare: the path loop (the flare's deviation FLC) turns the sink-rate
-    error e = -(h + aim)/tau - h_dot into an attitude increment on the attitude at entry,
-    which the flare's pitch FLC holds about the elevator at entry (bumpless by
-    construction); with direct lift, the lift loop (the flare's lift FLC) turns the same
-    error and rate into a spoiler increment on the trim's. Sets the elevator parts, the
-    spoiler increment, the commands and the telemetry's law height."""
-    s, ap, m = w.cur, w.ap, w.apm
-    tf_s = s.t_s - m.t_flare_s
-    m.h_cmd_ft = flare_law.height_ft(ap.flare_h0_ft, ap.flare_tau_s, ap.flare_aim_ft, tf_s)
-    hdot_cmd = flare_law.rate_fps(s.h_ft, ap.flare_tau_s, ap.flare_aim_ft)
-    e = hdot_cmd - s.hdot_fps
-    if m.theta_ref_rad != m.theta_ref_rad:
-        m.theta_ref_rad = s.theta_rad          # a run that starts in the flare
-    if m.hdot_ref_fps != m.hdot_ref_fps:
-        m.hdot_ref_fps = s.hdot_fps
-    dt = ap.lateral_dt_s
-    if m.sink_err_prev == m.sink_err_prev:
-        raw = (e - m.sink_err_prev) / dt
-        m.sink_errdot += (raw - m.sink_errdot) * dt / (SINK_RATE_FILTER_S + dt)
-    m.sink_err_prev = e
-    m.dtheta_rad = -math.radians(controllers.output(w.ctl[C_FLARE_DEV], e, m.sink_errdot))
-    if ap.has_lift != 0.0:
-        m.dspoiler = controllers.output(w.ctl[C_FLARE_LIFT], e, m.sink_errdot)
-    floor = min(ap.flare_pitch_min_rad, m.theta_ref_rad + FLARE_FLOOR_RATE_RPS * tf_s)
-    m.gamma_cmd_rad = math.asin(max(-1.0, min(1.0, hdot_cmd / s.vt_fps)))
-    ff = 0.0
-    if ap.flare_feedforward != 0.0:
-        ff = m.gamma_cmd_rad - math.asin(max(-1.0, min(1.0, m.hdot_ref_fps / s.vt_fps)))
-    cmd = min(ap.flare_pitch_max_rad, max(floor, m.theta_ref_rad + m.dtheta_rad + ff))
-    if 0.0 <= ap.flare_hold_height_ft and s.h_ft <= ap.flare_hold_height_ft and tf_s > 0.0:
-        cmd = max(min(cmd, m.theta_cmd_rad), min(ap.flare_hold_pitch_min_rad, m.theta_cmd_rad))
-    m.theta_cmd_rad = cmd
-    m.de1_deg = controllers.output(w.ctl[C_FLARE_PITCH], m.theta_cmd_rad - s.theta_rad,
-                                   -s.q_rps)
-    m.de2_deg = m.elevator_ref_deg - ap.trim_elevator_deg
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _throttle(w) -> float:
-    """The throttle command (0-1): the velocity FLC's about the trim, or, from the retard
-    height, a ramp from the command there to idle over ``retard_s``, unless the airspeed
-    is more than ``retard_floor_fps`` below the command and the FLC asks for more."""
-    s, ap, m = w.cur, w.ap, w.apm
-    if ap.retard_height_ft >= 0.0 and s.h_ft <= ap.retard_height_ft \
-            and m.t_retard_s != m.t_retard_s:
-        m.t_retard_s = s.t_s
-        m.throttle_retard0 = m.throttle_prev
-    retarding = m.t_retard_s == m.t_retard_s
-    speed = airspeed_fps(w)
-    asked = 0.0
-    if not retarding or ap.retard_floor_fps < math.inf:     # a floor keeps the FLC flying
-        asked = ap.trim_throttle - controllers.output(w.ctl[C_SPEED], ap.vt_cmd_fps - speed,
-                                                      -airspeed_rate_fps2(w))
-        asked = 0.0 if asked < 0.0 else 1.0 if asked > 1.0 else asked
-    if retarding:
-        left = 0.0 if ap.retard_s <= 0.0 else max(0.0, 1.0 - (s.t_s - m.t_retard_s) / ap.retard_s)
-        thr = m.throttle_retard0 * left
-        if speed < ap.vt_cmd_fps - ap.retard_floor_fps and asked > thr:
-            thr = asked
-        m.dthrottle = thr - ap.trim_throttle
-        return thr
-    m.dthrottle = asked - ap.trim_throttle
-    return asked
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
 def command(w) -> bool:
     """The commands (``w.cmd``, absolute) and telemetry (``w.tele``) for the state ``w.cur``;
     advances the phase and records its events. False if it cannot command (zero airspeed
@@ -354,7 +268,7 @@ def command(w) -> bool:
     if m.phase > TRACK and ap.flare_sink_law != 0.0:
         if s.vt_fps == 0.0:
             return False
-        _flare_sink(w)
+        flare_sink.command(w)
         return _finish(w)
     if m.phase <= TRACK:
         m.gamma_cmd_rad = ap.gamma_d_rad
@@ -398,11 +312,11 @@ def _finish(w) -> bool:
     """The airborne commands from the elevator parts, the throttle and the lateral
     autopilot; the telemetry."""
     ap, m, c = w.ap, w.apm, w.cmd
-    throttle = _throttle(w)
+    thr = throttle(w)
     aileron, rudder = _lateral_or_trim(w)
     c.elevator_deg = _slewed(w, ap.trim_elevator_deg + m.de1_deg + m.de2_deg)
-    c.throttle = throttle
-    m.throttle_prev = throttle
+    c.throttle = thr
+    m.throttle_prev = thr
     c.aileron_deg = aileron
     c.rudder_deg = rudder
     sp = ap.trim_spoiler + (m.dspoiler if m.phase == FLARE else 0.0)

@@ -14,7 +14,6 @@ import math
 
 from numba import njit
 
-from autoland.kernel.autopilot import airspeed_fps
 from autoland.kernel.events import event
 from autoland.kernel.layout import (
     CA_MAIN_GEAR_LEFT,
@@ -33,6 +32,7 @@ from autoland.kernel.layout import (
     WHY_NONFINITE,
     WHY_PITCH,
 )
+from autoland.kernel.throttle import airspeed_fps
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
