@@ -201,11 +201,13 @@ class Turbulence:
 
 @dataclass(frozen=True, slots=True)
 class Environment:
-    """Everything a plant applies to the air: wind profile, gusts, turbulence."""
+    """Everything a plant applies to the air: wind profile, gusts, turbulence, and the
+    day's temperature less the standard day's, ``isa_dev_k`` (K)."""
 
     wind: WindProfile = WindProfile()
     gusts: tuple[CosineGust, ...] = ()
     turbulence: Turbulence = Turbulence()
+    isa_dev_k: float = 0.0
 
     @property
     def still(self) -> bool:

@@ -159,7 +159,8 @@ class TurbulenceConfig(_Strict):
 
 
 class EnvironmentConfig(_Strict):
-    """The air: steady wind with shear, 1-cosine gusts, turbulence (JSBSim plants)."""
+    """The air: steady wind with shear, 1-cosine gusts, turbulence, the day's temperature
+    (JSBSim plants)."""
 
     wind: WindConfig = WindConfig()
     gusts: list[GustConfig] = Field([], description="1-cosine gusts, in time order, "
@@ -168,6 +169,9 @@ class EnvironmentConfig(_Strict):
         None, description="one more gust, flown with the list: the one a campaign disperses "
         "(a list item cannot be named by a dotted key)")
     turbulence: TurbulenceConfig = TurbulenceConfig()
+    isa_dev_c: Annotated[float, Field(ge=-60.0, le=60.0)] = Field(
+        0.0, description="the day's temperature less the 1976 Standard Atmosphere's [deg C] "
+        "(+ a hot day), at every height; the runway's pressure altitude is its elevation")
 
     def all_gusts(self) -> list[GustConfig]:
         """The gusts flown: the list, then ``gust``."""

@@ -153,23 +153,29 @@ class Scenario(_Strict):
         if self.plant.kind == "linear":
             wrong = sorted(given & jsbsim_only)
             if wrong or "runway" in self.model_fields_set:
-                key = f"initial.{wrong[0]}" if wrong else "runway"
-                raise ValueError(f"{key} needs plant.kind: jsbsim (the linear model has no "
-                                 "position, airspeed trim or lateral state)")
+                loc = ("initial", wrong[0]) if wrong else ("runway",)
+                raise _error_at(loc, None, "needs plant.kind: jsbsim (the linear model has no "
+                                "position, airspeed trim or lateral state)")
             if self.autopilot.kcas_cmd is not None:
-                raise ValueError("autopilot.speed_kcas needs plant.kind: jsbsim (the linear "
-                                 "model has no atmosphere: command vt_cmd_fps)")
+                key = "speed_kcas" if self.autopilot.speed_kcas is not None else "speed_kias"
+                raise _error_at(("autopilot", key), self.autopilot.kcas_cmd,
+                                "needs plant.kind: jsbsim (the linear model has no "
+                                "atmosphere: command vt_cmd_fps)")
             if self.autopilot.lateral is not None:
-                raise ValueError("autopilot.lateral needs plant.kind: jsbsim (the linear model "
-                                 "is longitudinal only)")
+                raise _error_at(("autopilot", "lateral"), None, "needs plant.kind: jsbsim (the "
+                                "linear model is longitudinal only)")
             if self.guidance.rollout is not None:
-                raise ValueError("guidance.rollout needs plant.kind: jsbsim (the linear model "
-                                 "has no gear)")
+                raise _error_at(("guidance", "rollout"), None, "needs plant.kind: jsbsim (the "
+                                "linear model has no gear)")
             if self.sim.fdm_substeps != 1:
-                raise ValueError("sim.fdm_substeps needs plant.kind: jsbsim")
+                raise _error_at(("sim", "fdm_substeps"), self.sim.fdm_substeps,
+                                "needs plant.kind: jsbsim")
             if not self.environment.still:
-                raise ValueError("environment needs plant.kind: jsbsim (the paper's linear "
-                                 "model flies in still air)")
+                still = EnvironmentConfig()
+                key = next(k for k in EnvironmentConfig.model_fields
+                           if getattr(self.environment, k) != getattr(still, k))
+                raise _error_at(("environment", key), None, "needs plant.kind: jsbsim (the "
+                                "paper's linear model flies in still air on a standard day)")
         elif "d_ft" in given and self.initial.x_ft is not None:
             raise ValueError("initial.d_ft or initial.x_ft: on JSBSim the start is either d_ft "
                              "off the glide path at h_ft, or at x_ft (d then follows)")

@@ -115,7 +115,8 @@ def environment_of(sc: Scenario):
         model=t.model, seed=t.seed, severity_index=poe,
         wind_at_20ft_fps=(t.wind_at_20ft_kt if t.wind_at_20ft_kt is not None else w20_kt)
         * KT_TO_FPS)
-    return Environment(wind=wind, gusts=tuple(gusts), turbulence=turbulence)
+    return Environment(wind=wind, gusts=tuple(gusts), turbulence=turbulence,
+                       isa_dev_k=env.isa_dev_c)
 
 
 def _loop(ap, name: str, cfg: FLCConfig, rules, scale: float) -> FuzzyLoop | PIDLoop:

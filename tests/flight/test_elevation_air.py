@@ -80,3 +80,55 @@ def test_low_altitude_turbulence_does_not_depend_on_the_runway_elevation():
     for sigma in (sea_level, elevated):
         assert sigma == pytest.approx(expected, rel=0.25)
     assert 0.8 < elevated / sea_level < 1.25
+
+
+R_FT2_S2_R = 1716.49           # the gas constant of dry air [ft^2/(s^2 R)]
+G0_FPS2 = 32.174
+
+
+def hydrostatic_day(elevation_ft: float, isa_dev_k: float, h_ft: float):
+    """Temperature [R], pressure [psf] and density [slug/ft^3] ``h_ft`` above a runway at
+    ``elevation_ft`` on a day ``isa_dev_k`` warmer than the standard day at every height,
+    with the standard day's pressure at the runway: the lapse rate's air in hydrostatic
+    balance, integrated in closed form (1976 Standard Atmosphere constants)."""
+    lapse_r_ft = 0.00356616
+    h_geo = 20855531.5 * elevation_ft / (20855531.5 + elevation_ft)
+    t_std = 518.67 - lapse_r_ft * h_geo
+    p_runway = 2116.228 * (t_std / 518.67) ** 5.2558770
+    t_runway = t_std + 1.8 * isa_dev_k
+    t = t_runway - lapse_r_ft * h_ft
+    p = p_runway * (t / t_runway) ** (G0_FPS2 / (R_FT2_S2_R * lapse_r_ft))
+    return t, p, p / (R_FT2_S2_R * t)
+
+
+@pytest.mark.parametrize("isa_dev_k", [35.0, -30.0])
+@pytest.mark.parametrize("h_ft", [50.0, 1500.0])
+def test_a_hot_or_cold_day_is_the_standard_day_shifted_in_temperature_in_hydrostatic_balance(
+        isa_dev_k, h_ft):
+    plant = JSBSimPlant("transport", runway=Runway(elevation_ft=ELEVATION_FT),
+                        ic=JSBSimInitialCondition(h_ft=h_ft, gamma_rad=0.0, vt_fps=230.0),
+                        environment=Environment(isa_dev_k=isa_dev_k))
+    plant.reset()
+    t_r, p_psf, rho = hydrostatic_day(ELEVATION_FT, isa_dev_k, plant.h_cg_ft)
+    assert plant.read_property("atmosphere/T-R") == pytest.approx(t_r, rel=1e-6)
+    assert plant.read_property("atmosphere/P-psf") == pytest.approx(p_psf, rel=2e-5)
+    assert plant.read_property("atmosphere/rho-slugs_ft3") == pytest.approx(rho, rel=1e-4)
+    standard = hydrostatic_day(ELEVATION_FT, 0.0, plant.h_cg_ft)
+    # the hot day's air is thinner by the ratio of the temperatures at the runway's pressure
+    assert rho / standard[2] < 1.0 if isa_dev_k > 0 else rho / standard[2] > 1.0
+
+
+def test_the_same_calibrated_airspeed_is_a_faster_true_airspeed_on_a_hot_day():
+    """At 140 KCAS over the 5000-ft runway, the trim's true airspeed scales as the square
+    root of the density ratio (to the compressibility's 0.1 %)."""
+    vt = {}
+    for dev in (0.0, 35.0):
+        plant = JSBSimPlant("transport", runway=Runway(elevation_ft=ELEVATION_FT),
+                            ic=JSBSimInitialCondition(h_ft=100.0, gamma_rad=0.0, kcas=140.0),
+                            environment=Environment(isa_dev_k=dev))
+        plant.reset()
+        vt[dev] = plant.trim_vt_fps
+    ratio = np.sqrt(hydrostatic_day(ELEVATION_FT, 0.0, 100.0)[2]
+                    / hydrostatic_day(ELEVATION_FT, 35.0, 100.0)[2])
+    assert vt[35.0] / vt[0.0] == pytest.approx(ratio, rel=1e-3)
+    assert vt[35.0] / vt[0.0] > 1.03

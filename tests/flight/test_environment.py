@@ -236,8 +236,9 @@ def test_the_linear_model_refuses_an_environment(tmp_path):
     shutil.copy(ROOT / "scenarios/paper/flare_linear.yaml", tmp_path / "flare_linear.yaml")
     p = tmp_path / "lin.yaml"
     p.write_text("extends: flare_linear.yaml\nenvironment: {wind: {speed_kt: 5}}\n")
-    with pytest.raises(ScenarioError, match="environment needs plant.kind: jsbsim"):
+    with pytest.raises(ScenarioError, match="environment.wind: needs plant.kind: jsbsim") as err:
         load_scenario(p)
+    assert err.value.key == "environment.wind" and err.value.line == 2
 
 
 def test_a_crosswind_landing_reports_crab_and_sideslip(tmp_path):

@@ -1,5 +1,7 @@
 """The strict scenario loader: every error names file, line and dotted key."""
 
+from pathlib import Path
+
 import pytest
 
 from autoland.errors import ScenarioError
@@ -127,8 +129,9 @@ def test_paper_scenarios_load(paper_dir):
 def test_jsbsim_only_keys_are_refused_on_the_linear_model(tmp_path):
     text = MINIMAL.replace("initial", "x").replace("plant:\n  kind: linear",
                                                    "plant:\n  kind: linear\ninitial: {x_ft: -5000}")
-    with pytest.raises(ScenarioError, match="initial.x_ft needs plant.kind: jsbsim"):
+    with pytest.raises(ScenarioError, match="initial.x_ft: needs plant.kind: jsbsim") as err:
         load_scenario(write(tmp_path, text))
+    assert err.value.key == "initial.x_ft" and err.value.line > 1
 
 
 def test_unknown_jsbsim_aircraft_is_an_error_at_its_line(tmp_path):
@@ -166,3 +169,19 @@ def test_a_stock_aircraft_has_no_default_autopilot(tmp_path):
     p.write_text("name: stock\nplant: {kind: jsbsim, aircraft: c172x, stock: true}\n")
     with pytest.raises(ScenarioError, match="autopilot: required key is missing"):
         load_scenario(p)
+
+
+@pytest.mark.parametrize("body, key", [
+    ("runway: {elevation_ft: 100.0}\n", "runway"),
+    ("autopilot:\n  vt_cmd_fps: null\n  speed_kcas: 140.0\n", "autopilot.speed_kcas"),
+    ("sim:\n  fdm_substeps: 2\n", "sim.fdm_substeps"),
+    ("guidance:\n  rollout: {brake: 0.5}\n", "guidance.rollout"),
+])
+def test_each_jsbsim_only_section_is_refused_on_the_linear_model_at_its_key(tmp_path, body, key):
+    glide = Path(__file__).resolve().parents[2] / "scenarios" / "paper" / "glide_linear.yaml"
+    p = tmp_path / "lin.yaml"
+    p.write_text(f"extends: {glide}\nname: linear\n{body}")
+    with pytest.raises(ScenarioError, match="needs plant.kind: jsbsim") as err:
+        load_scenario(p)
+    assert err.value.key == key and err.value.line >= 3, str(err.value)
+    assert "\n" not in str(err.value)

@@ -25,6 +25,7 @@ LAPSE_R_PER_FT = 0.00356616   # tropospheric lapse rate [R/ft] (6.5 K/km)
 EXPONENT = 5.2558770          # g0 / (lapse rate * R), 1976 Standard Atmosphere
 R0_FT = 20855531.5            # the geopotential reference radius (6356.766 km) [ft]
 TROPOPAUSE_FT = 36089.24      # geopotential [ft]
+RANKINE_PER_KELVIN = 1.8
 
 
 def standard_day_at(elevation_ft: float) -> tuple[float, float]:
@@ -37,11 +38,13 @@ def standard_day_at(elevation_ft: float) -> tuple[float, float]:
     return t_r, P0_PSF * (t_r / T0_R) ** EXPONENT
 
 
-def raise_the_air(cache, elevation_ft: float) -> None:
-    """Set JSBSim's atmosphere so that, over a sea-level runway, it is the standard day
-    over one at ``elevation_ft`` (before ``run_ic``: the trim's airspeeds see it)."""
-    if elevation_ft == 0.0:
+def raise_the_air(cache, elevation_ft: float, isa_dev_k: float = 0.0) -> None:
+    """Set JSBSim's atmosphere so that, over a sea-level runway, it is the air over one at
+    ``elevation_ft`` on a day ``isa_dev_k`` (K) warmer than the standard day at every
+    height, the runway's pressure the standard day's there (its pressure altitude is its
+    elevation); before ``run_ic``: the trim's airspeeds see it."""
+    if elevation_ft == 0.0 and isa_dev_k == 0.0:
         return
     t_r, p_psf = standard_day_at(elevation_ft)
-    cache.set(P.DELTA_T_R, t_r - T0_R)
+    cache.set(P.DELTA_T_R, t_r + RANKINE_PER_KELVIN * isa_dev_k - T0_R)
     cache.set(P.P_SL_PSF, p_psf)

@@ -259,7 +259,7 @@ class JSBSimPlant:
         self.x0_ft = x_ft
         lat, lon = self.frame.latlon_rad(x_ft, ic.y_ft)
         initial.set_position(cache, 0.0, lat, lon, ic.h_ft)
-        raise_the_air(cache, self.runway.elevation_ft)
+        raise_the_air(cache, self.runway.elevation_ft, self.environment.isa_dev_k)
         if ic.kcas is not None:
             cache.set(P.IC_VC_KTS, ic.kcas)         # JSBSim's atmosphere at the IC gives vt
             self.trim_vt_fps = cache.get(P.IC_VT_FPS)
