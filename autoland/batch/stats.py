@@ -97,9 +97,11 @@ def pot_exceedance(z, quantile: float = TAIL_QUANTILE, min_runs: int = MIN_RUNS,
     if not (math.isfinite(shape) and math.isfinite(scale) and scale > 0 and math.isfinite(sf)):
         return TailEstimate(None, n, k, u, note="tail fit unavailable: the fit did not converge")
     p = k / n * sf
-    note = f"GPD fit to {k} exceedances of {n} runs over u = {u:.4g}"
+    note = (f"GPD fit to {k} exceedances of {n} runs over a threshold {-u:.4g} inside "
+            "the limit")
     if shape < 0 and -u >= scale / -shape:
-        note += f"; the limit is beyond the fitted tail's end (u + {scale / -shape:.4g})"
+        note += (f"; the limit is beyond the fitted tail's end ({scale / -shape:.4g} past "
+                 "the threshold)")
     return TailEstimate(p, n, k, u, float(shape), float(scale), "GPD", note)
 
 

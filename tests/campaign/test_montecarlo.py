@@ -233,6 +233,19 @@ def test_the_tail_fit_recovers_an_exponential_exceedance_probability():
     assert np.median(normal) < 0.2
 
 
+def test_the_tail_fits_note_names_its_threshold_in_the_quantitys_units():
+    """z = value - limit: the 90 % threshold of Exp(1) - 5 is ln 10 - 5 = -2.70, i.e.
+    2.70 inside the limit (the page's reader sees the threshold, not a negative z)."""
+    z = np.random.default_rng(3).exponential(1.0, 2000) - 5.0
+    est = pot_exceedance(z)
+    inside = -float(np.quantile(z, 0.9))
+    assert inside == pytest.approx(5.0 - np.log(10.0), abs=0.1)
+    assert est.note == (f"GPD fit to 200 exceedances of 2000 runs over a threshold "
+                        f"{inside:.4g} inside the limit")
+    bounded = pot_exceedance(np.random.default_rng(4).uniform(0.0, 1.0, 2000) - 1.5)
+    assert bounded.shape < 0 and "the limit is beyond the fitted tail's end" in bounded.note
+
+
 def test_the_tail_fit_and_the_normal_fit_on_normal_samples():
     """N(0, 1) beyond 3: P = 1.35e-3 from 5000 runs. The GPD approximates the normal tail
     (shape -> 0 slowly): median within 30 % over 30 seeds. The normal fit is the exact
