@@ -6,8 +6,10 @@
 # gust along the runway or across it (up to 15 kt either way) or a downdraft (up to 8 kt), at
 # a height from 10 to 200 ft, rising over 1-3 s; the cg over its declared envelope and the
 # mass +/-10 % (aircraft/transport/envelope.yaml); a glide slope of 2.5-3.25 deg; a runway
-# 0-5,000 ft above sea level (the speeds are KCAS); a start up to 300 ft below or above the
-# path and up to 200 ft beside it. Judged by the transport class's landing specs.
+# 0-5,000 ft above sea level (the speeds are KCAS) on a day from ISA-30 to ISA+35 (the
+# temperature range an autoland is certified over; beyond the issue's list); a start up to
+# 300 ft below or above the path and up to 200 ft beside it. Judged by the transport
+# class's landing specs.
 # The envelope approach: 151.3 KCAS with the flaps at 0.7 (the design of record: 136.3 KCAS,
 # full flaps), the same 2.1 deg of alpha (C_L0 = 0.2 + 0.8 flap), the reduced flap and
 # higher speed an operator flies in gusts and strong crosswinds: a gust's airspeed is a
@@ -111,5 +113,6 @@ monte_carlo:
     plant.mass_lb:                   {uniform: {low: 144783.22, high: 176957.27}}
     guidance.gamma_d_rad:            {uniform: {low: -0.05672, high: -0.04363}}
     runway.elevation_ft:             {uniform: {low: 0.0, high: 5000.0}}
+    environment.isa_dev_c:           {uniform: {low: -30.0, high: 35.0}}
     initial.d_ft:                    {uniform: {low: -300.0, high: 300.0}}
     initial.y_ft:                    {uniform: {low: -200.0, high: 200.0}}

@@ -18,10 +18,14 @@ def fly_variant(tmp_path: Path, design: Path, name: str, body: str):
     return run
 
 
+#: A dispersion line: the campaign's members on the standard day, as they were flown when
+#: the choices the flight tests check were made (the day's temperature came later).
+STANDARD_DAY = "    environment.isa_dev_c: {uniform: null, choice: [0.0]}\n"
+
 #: The campaign's dispersions in moderate turbulence only, 500 members of seed 1717: the
 #: members the envelope designs' choices were made on.
 MODERATE_1717 = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"
-                 "    environment.turbulence.severity: {choice: [moderate]}\n")
+                 "    environment.turbulence.severity: {choice: [moderate]}\n" + STANDARD_DAY)
 
 
 def campaign_members(tmp_path: Path, design: Path, body: str, ids) -> dict:

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from flight_variant import MODERATE_1717, campaign_members
+from flight_variant import MODERATE_1717, STANDARD_DAY, campaign_members
 from scipy.optimize import brentq
 
 from autoland.fuzzy import FuzzyPD
@@ -35,7 +35,7 @@ NOSE_LOW = 415
 #: the threshold.
 FLOAT = 61
 AFT_CG = ("monte_carlo:\n  runs: 200\n  seed: 4242\n  dispersions:\n"
-          "    plant.cg_frac_cbar: {uniform: null, choice: [0.40]}\n")
+          "    plant.cg_frac_cbar: {uniform: null, choice: [0.40]}\n" + STANDARD_DAY)
 
 
 def _ride_rate_dps(flare_pitch, error_deg: float) -> float:
