@@ -49,6 +49,16 @@ def dispersion_text(d, nominal=None) -> str:
     return f"{kind.replace('_', ' ')}({', '.join(parts)})"
 
 
+def _tail_basis(tail) -> str:
+    """What a tail estimate rests on, for its cell: the exceedances of the runs and the
+    threshold, in the quantity's units inside the bound; empty without an estimate."""
+    if tail is None or tail.p is None:
+        return ""
+    if tail.method == "observed":
+        return f"observed, {tail.n} runs"
+    return f"{tail.exceedances} of {tail.n} runs over {fmt_num(-tail.threshold)} inside"
+
+
 def stats_rows(stats: list[SideStats]) -> tuple[list[dict], list[str]]:
     """The statistics table, one row a spec side, as strings, and its notes: each
     distinct reason a tail fit is not given, once (a row refers to it by ``note``, its
@@ -67,6 +77,7 @@ def stats_rows(stats: list[SideStats]) -> tuple[list[dict], list[str]]:
             "beyond": s.beyond, "missing": s.missing, "failures": s.failures,
             "p_observed": fmt_prob(s.p_observed), "p_tail": fmt_prob(s.p_tail),
             "tail_note": tail.note if tail else "",
+            "tail_basis": _tail_basis(tail),
             "note": notes.index(text) + 1 if text else None,
             "p_normal": fmt_prob(s.p_normal_runs),
             "bad": s.beyond > 0 or s.missing > 0,

@@ -221,3 +221,26 @@ def test_progress_on_a_terminal_is_one_line_redrawn():
     text = out.getvalue()
     assert text.count("\r") == 4 and text.endswith("\n") and text.count("\n") == 1
     assert "[" in text and "runs 4/4 (100%), 4 failed, 0:04 flown, done" in text
+
+
+def test_each_tail_estimate_names_the_exceedances_and_threshold_it_rests_on():
+    """Sink rates over 200 runs, the bound 6: the GPD's basis is the 20 runs over the 90 %
+    quantile, named in ft/s inside the bound; without an estimate (a count) nothing."""
+    import numpy as np
+
+    from autoland.batch.html import stats_rows
+    from autoland.report.html import fmt_num
+
+    sink = 2.0 + np.random.default_rng(7).exponential(0.5, 200)
+    spec = SpecConfig(name="sink", quantity="touchdown.sink_rate_fps", max=6.0)
+    records = [{"specs": [{"name": "sink", "value": float(v), "passed": v <= 6.0}]}
+               for v in sink]
+    s, = campaign_statistics(records, [spec])
+    (row,), _ = stats_rows([s])
+    inside = 6.0 - float(np.quantile(sink, 0.9))
+    assert s.tail.method == "GPD" and s.tail.exceedances == 20
+    assert row["tail_basis"] == f"20 of 200 runs over {fmt_num(inside)} inside"
+    count = SpecConfig(name="no bounce", quantity="touchdown.bounces", max=0.0)
+    c, = campaign_statistics([{"specs": [{"name": "no bounce", "value": 0.0, "passed": True}]}
+                              for _ in range(60)], [count])
+    assert stats_rows([c])[0][0]["tail_basis"] == ""
