@@ -72,6 +72,15 @@
 # (one touchdown at -0.18 deg of pitch after a float at 3 ft), 4 499 (-0.5). A floor over
 # the whole flare (guidance.flare.pitch_min_deg 2.5) passed those 500 too but held a float
 # at 8 ft nose-up: 2865 ft past the threshold at cg 0.40 (seed 4242, member 61).
+# The glide path's deviation FLC keeps its full gain down to 50 ft (path_gain_height_ft;
+# the design of record's 200 ft halves it at 100 ft): with the day's temperature dispersed
+# the campaign's two long landings (2786 and 2792 ft) had arrived 20-50 ft above the path,
+# an offset the turbulence left from 300 ft down and a balloon in a gust at 65 ft, which
+# the weakened path loop did not take out. On the 500 members of seed 1717 in moderate
+# turbulence 498 pass with 200, 100 or 50 ft, the touchdown point's sd 350, 284, 262 ft
+# (its range 544-2559, 672-2446, 893-2453 ft); on the campaign's seed 2026 997 against 996
+# (the touchdown point's sd 323 -> 241 ft, 666-2501 ft; its tail fits P(x < 200) 8.7e-5 ->
+# 1.2e-5, P(x > 2700) 1.6e-3 -> 1.5e-5).
 extends: autoland_jsbsim.yaml
 name: transport autoland, certification-style campaign
 description: >
@@ -85,6 +94,7 @@ plant: {flaps: 0.7, spoilers: 0.3, roll_spoilers: 0.3}
 initial: {airspeed_kcas: 151.3}
 autopilot:
   speed_kcas: 151.3
+  path_gain_height_ft: 50.0
   flare:
     pitch: {su: 30.0, s1_e: 10.37, s1_edot: 5.0}
     lift:  {su: 0.5, s1_e: 0.286, s1_edot: 0.057}

@@ -22,6 +22,10 @@ def fly_variant(tmp_path: Path, design: Path, name: str, body: str):
 #: the choices the flight tests check were made (the day's temperature came later).
 STANDARD_DAY = "    environment.isa_dev_c: {uniform: null, choice: [0.0]}\n"
 
+#: The transport's envelope approach with the path FLC's gain programmed down from 200 ft,
+#: as it was when the flare's choices the flight tests check were made (it is 50 ft now).
+PATH_GAIN_200 = "autopilot: {path_gain_height_ft: 200.0}\n"
+
 #: The campaign's dispersions in moderate turbulence only, 500 members of seed 1717: the
 #: members the envelope designs' choices were made on.
 MODERATE_1717 = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"

@@ -18,7 +18,7 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
-from flight_variant import STANDARD_DAY, fly_variant
+from flight_variant import PATH_GAIN_200, STANDARD_DAY, fly_variant
 
 from autoland.batch.montecarlo import load_campaign
 from autoland.fuzzy import FuzzyPD
@@ -92,7 +92,10 @@ def test_in_the_flare_the_spoilers_are_the_bias_plus_table_1_on_the_sink_rate_er
 
 def _touchdown_sinks(design_text: str, tmp_path) -> list[float]:
     p = tmp_path / "design.yaml"
-    p.write_text(f"extends: {DESIGN}\n{design_text}monte_carlo:\n  dispersions:\n{STANDARD_DAY}")
+    then = tmp_path / "as_then.yaml"     # the campaign as it was when direct lift was chosen
+    then.write_text(f"extends: {DESIGN}\n{PATH_GAIN_200}monte_carlo:\n  dispersions:\n"
+                    f"{STANDARD_DAY}")
+    p.write_text(f"extends: {then}\n{design_text}")
     _, campaign = load_campaign(p)
     return [simulate(campaign.member(i).scenario).touchdown["sink_rate_fps"] for i in HARDEST]
 

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from flight_variant import MODERATE_1717, STANDARD_DAY, campaign_members
+from flight_variant import MODERATE_1717, PATH_GAIN_200, STANDARD_DAY, campaign_members
 from scipy.optimize import brentq
 
 from autoland.fuzzy import FuzzyPD
@@ -34,7 +34,7 @@ NOSE_LOW = 415
 #: over the whole flare (guidance.flare.pitch_min_deg 2.5) it touched down 2865 ft past
 #: the threshold.
 FLOAT = 61
-AFT_CG = ("monte_carlo:\n  runs: 200\n  seed: 4242\n  dispersions:\n"
+AFT_CG = (PATH_GAIN_200 + "monte_carlo:\n  runs: 200\n  seed: 4242\n  dispersions:\n"
           "    plant.cg_frac_cbar: {uniform: null, choice: [0.40]}\n" + STANDARD_DAY)
 
 
@@ -64,7 +64,7 @@ def members(tmp_path_factory):
 
     out = {}
     for i, sc in campaign_members(tmp_path_factory.mktemp("flare_pitch"), DESIGN,
-                                  MODERATE_1717, (*HARD, NOSE_LOW)).items():
+                                  PATH_GAIN_200 + MODERATE_1717, (*HARD, NOSE_LOW)).items():
         ap, fl = sc.autopilot, sc.guidance.flare
         former = ap.flare.model_copy(update={"pitch": ap.flare.pitch.model_copy(
             update={"s1_edot": 7.5})})
