@@ -114,8 +114,8 @@ def test_a_hot_or_cold_day_is_the_standard_day_shifted_in_temperature_in_hydrost
     assert plant.read_property("atmosphere/P-psf") == pytest.approx(p_psf, rel=2e-5)
     assert plant.read_property("atmosphere/rho-slugs_ft3") == pytest.approx(rho, rel=1e-4)
     standard = hydrostatic_day(ELEVATION_FT, 0.0, plant.h_cg_ft)
-    # the hot day's air is thinner by the ratio of the temperatures at the runway's pressure
-    assert rho / standard[2] < 1.0 if isa_dev_k > 0 else rho / standard[2] > 1.0
+    # at the same pressure a hot day's air is thinner, a cold day's denser
+    assert (rho < standard[2]) == (isa_dev_k > 0)
 
 
 def test_the_same_calibrated_airspeed_is_a_faster_true_airspeed_on_a_hot_day():

@@ -244,3 +244,8 @@ def test_each_tail_estimate_names_the_exceedances_and_threshold_it_rests_on():
     c, = campaign_statistics([{"specs": [{"name": "no bounce", "value": 0.0, "passed": True}]}
                               for _ in range(60)], [count])
     assert stats_rows([c])[0][0]["tail_basis"] == ""
+    failing = [{"specs": [{"name": "sink", "value": v, "passed": v <= 6.0}]}
+               for v in np.random.default_rng(8).normal(6.0, 1.0, 200)]  # half beyond
+    f, = campaign_statistics(failing, [spec])
+    assert f.tail.method == "observed"
+    assert stats_rows([f])[0][0]["tail_basis"] == "observed, 200 runs"
