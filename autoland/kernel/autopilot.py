@@ -94,6 +94,10 @@ def _enter_flare(w, t_s, cause, alpha_rad, from_state) -> None:
     m.hdot_ref_fps = s.hdot_fps if from_state else math.nan
     prev = m.elevator_prev_deg
     m.elevator_ref_deg = prev if prev == prev else ap.trim_elevator_deg
+    m.elevator_bump_deg = 0.0
+    if ap.flare_elevator_filter_s > 0.0 and prev == prev:
+        m.elevator_ref_deg = m.elevator_lp_deg
+        m.elevator_bump_deg = prev - m.elevator_lp_deg
     m.dtheta_rad = 0.0
     m.sink_err_prev = math.nan
     m.sink_errdot = 0.0
@@ -140,6 +144,8 @@ def reset(w) -> None:
     m.t_retard_s = math.nan
     m.throttle_retard0 = ap.trim_throttle
     m.elevator_prev_deg = ap.trim_elevator_deg
+    m.elevator_lp_deg = ap.trim_elevator_deg
+    m.elevator_bump_deg = 0.0
     m.throttle_prev = ap.trim_throttle
     m.t_rollout_s = 0.0
     m.de1_rollout_deg = 0.0
@@ -222,6 +228,10 @@ def _slewed(w, elevator_deg):
         step = ap.elevator_rate_max_dps * ap.lateral_dt_s
         elevator_deg = min(prev + step, max(prev - step, elevator_deg))
     m.elevator_prev_deg = elevator_deg
+    if m.phase <= TRACK and ap.flare_elevator_filter_s > 0.0:
+        dt = ap.lateral_dt_s
+        m.elevator_lp_deg += (elevator_deg - m.elevator_lp_deg) * dt / (
+            ap.flare_elevator_filter_s + dt)
     return elevator_deg
 
 

@@ -24,8 +24,10 @@ def command(w):
     """The sink-rate flare: the path loop (the flare's deviation FLC) turns the sink-rate
     error e = -(h + aim)/tau - h_dot into an attitude increment on the attitude at entry,
     which the flare's pitch FLC holds about the elevator at entry (bumpless by
-    construction); with direct lift, the lift loop (the flare's lift FLC) turns the same
-    error and rate into a spoiler increment on the trim's. Sets the elevator parts, the
+    construction; with ``flare_elevator_filter_s`` about the glide's command low-passed,
+    the entry frame's difference from it faded out over that time); with direct lift, the
+    lift loop (the flare's lift FLC) turns the same error and rate into a spoiler increment
+    on the trim's. Sets the elevator parts, the
     spoiler increment, the commands and the telemetry's law height."""
     s, ap, m = w.cur, w.ap, w.apm
     tf_s = s.t_s - m.t_flare_s
@@ -56,3 +58,5 @@ def command(w):
     m.de1_deg = controllers.output(w.ctl[C_FLARE_PITCH], m.theta_cmd_rad - s.theta_rad,
                                    -s.q_rps)
     m.de2_deg = m.elevator_ref_deg - ap.trim_elevator_deg
+    if ap.flare_elevator_filter_s > 0.0:
+        m.de2_deg += m.elevator_bump_deg * max(0.0, 1.0 - tf_s / ap.flare_elevator_filter_s)

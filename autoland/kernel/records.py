@@ -110,6 +110,9 @@ AUTOPILOT = _dtype((
      "command rises no more [ft] (-1: never)"),
     ("flare_hold_pitch_min_rad", F8, "sink-rate flare: below the hold height the "
      "attitude command falls no lower than this [rad] (-inf: no limit)"),
+    ("flare_elevator_filter_s", F8, "sink-rate flare: the elevator reference is the glide's "
+     "command low-passed over this [s], the entry's difference faded over it (0: the "
+     "command at entry)"),
     ("flare_feedforward", F8, "sink-rate flare: the attitude command carries the law's "
      "path-angle change since entry (0/1)"),
     ("retard_height_ft", F8, "the throttle retards to idle from this wheel height [ft] "
@@ -164,7 +167,8 @@ AUTOPILOT_MEMORY = _dtype((
     ("on_heading", F8, "the yaw FLC holds the heading (0: the sideslip)"),
     ("lateral_on_ground", F8, "the lateral autopilot is in its ground mode (0/1)"),
     ("theta_ref_rad", F8, "sink-rate flare: the attitude at flare entry [rad]"),
-    ("elevator_ref_deg", F8, "sink-rate flare: the elevator command at flare entry [deg]"),
+    ("elevator_ref_deg", F8, "sink-rate flare: the elevator reference, the command at "
+     "flare entry or its low-pass there [deg]"),
     ("hdot_ref_fps", F8, "sink-rate flare: the climb rate at flare entry [ft/s]; NaN: not "
      "yet (a run that starts in the flare takes its first frame's)"),
     ("dtheta_rad", F8, "sink-rate flare: the path loop's attitude increment [rad]"),
@@ -175,6 +179,9 @@ AUTOPILOT_MEMORY = _dtype((
     ("t_retard_s", F8, "time the throttle retard began [s]; NaN: not yet"),
     ("throttle_retard0", F8, "throttle command when it began"),
     ("elevator_prev_deg", F8, "last frame's elevator command [deg]; NaN: none"),
+    ("elevator_lp_deg", F8, "the elevator command low-passed before the flare [deg]"),
+    ("elevator_bump_deg", F8, "sink-rate flare: the entry's command less elevator_lp_deg, "
+     "faded out [deg]"),
     ("throttle_prev", F8, "last frame's throttle command"),
     ("decrabbed", F8, "the limited decrab is on: the rudder holds the sideslip clamp(psi + "
      "beta) (0/1)"),

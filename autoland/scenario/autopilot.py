@@ -243,6 +243,11 @@ class AutopilotConfig(_Strict):
     flare_alpha_ref: Literal["trim", "entry"] = Field(
         "trim", description="angle of attack in the flare's attitude command theta_cmd = "
         "gamma_cmd + alpha_ref: trim (the paper's) or entry (alpha when the flare starts)")
+    flare_elevator_filter_s: Annotated[float, Field(ge=0.0, le=20.0)] = Field(
+        0.0, description="the sink-rate flare's elevator reference: the glide's elevator "
+        "command low-passed over this time constant [s] (the gust moment of the entry "
+        "frame is not held through the flare), the entry frame's difference from it faded "
+        "out over the same time (bumpless); default 0: the command at entry")
     glide: PhaseConfig
     flare: FlarePhaseConfig | None = None
     speed: FLCConfig

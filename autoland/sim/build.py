@@ -165,6 +165,7 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         "flare_aim_ft": fl.aim_ft if fl is not None else 0.0,
         "has_flare_ctl": ap.flare is not None,
         "alpha_ref_entry": ap.flare_alpha_ref == "entry",
+        "flare_elevator_filter_s": ap.flare_elevator_filter_s,
         "flare_rate_height": fl is not None and fl.rate_from == "height",
         "aileron_deg": ail, "rudder_deg": rud,
         "derotation_rps": math.radians(ro.derotation_deg_s) if ro is not None

@@ -44,6 +44,16 @@
 # in moderate turbulence 276 pass against 272 (landings over 10 ft/s 19 -> 17, bounces
 # 9 -> 4); its S1_edot doubled instead 253, the flare path FLC's S1_edot doubled 258; judged
 # on the campaign's seed 2026: 948 against 930.
+# The flare's pitch FLC works about the glide's elevator command low-passed over 1 s
+# (flare_elevator_filter_s), not the command of the flare's first frame: in turbulence that
+# frame's command carries the gust moment of that instant (member 40: 5 deg nose-down of
+# trim), held through the whole flare, where Table 1 at zero pitch rate gives at most half
+# the FLC's S_u; member 40's attitude sat 6.6 deg under its command with the FLC at that
+# limit and it landed at 15.3 ft/s (6.9 with the filter). The entry frame's difference from
+# the low-pass fades out over the same second, so the hand-over stays bumpless. On 300
+# members of seed 1616 in moderate turbulence 295 pass against 291 (2 s: 292, 4 s: 293);
+# on the campaign's seed 2026 991 against 982 (landings over 10 ft/s 14 -> 8, the hardest
+# 15.3 -> 12.2 ft/s, bounces 2 -> 0), on 100 members of seed 8 99 against 99.
 extends: landing_jsbsim.yaml
 name: F-16 autoland, certification-style campaign
 description: >
@@ -54,6 +64,7 @@ description: >
 initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 180.0, phi_rad: 0.0, psi_rad: 0.0}
 autopilot:
   speed_kcas: 180.0
+  flare_elevator_filter_s: 1.0
   vt_cmd_fps: null
   lateral: {bank_taper_height_ft: 50.0, bank_limit_ground_deg: 1.0}
   flare:

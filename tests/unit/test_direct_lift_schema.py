@@ -2,9 +2,8 @@
 each way of getting them wrong a one-line ``ScenarioError`` naming file, line and key."""
 
 import pytest
+from schema_case import load_text, refused
 
-from autoland.errors import ScenarioError
-from autoland.scenario import load_scenario
 from autoland.scenario.flcs import scenario_flcs
 from autoland.sim.pid_baseline import derived_pid_section
 
@@ -25,21 +24,8 @@ autopilot:
 """
 
 
-def _load(tmp_path, text: str):
-    p = tmp_path / "s.yaml"
-    p.write_text(text)
-    return load_scenario(p)
-
-
-def _error(tmp_path, text: str) -> ScenarioError:
-    with pytest.raises(ScenarioError) as err:
-        _load(tmp_path, text)
-    assert "\n" not in str(err.value)
-    return err.value
-
-
 def test_the_lift_flc_is_a_flare_flc_with_its_pid_baseline(tmp_path):
-    sc = _load(tmp_path, BASE)
+    sc = load_text(tmp_path, BASE)
     assert sc.plant.spoilers == 0.2
     flcs = scenario_flcs(sc)
     assert flcs["flare.lift"][1] == "lift"
@@ -62,13 +48,13 @@ def test_the_lift_flc_is_a_flare_flc_with_its_pid_baseline(tmp_path):
 def test_direct_lift_without_what_it_needs_is_refused_at_its_key(tmp_path, old, new, key,
                                                                  words):
     assert old in BASE
-    err = _error(tmp_path, BASE.replace(old, new, 1))
+    err = refused(tmp_path, BASE.replace(old, new, 1))
     assert err.key == key and words in err.detail, str(err)
     assert err.line is not None and err.path.endswith("s.yaml")
 
 
 def test_the_pid_baseline_needs_a_pid_for_the_lift_loop_when_it_is_flown(tmp_path):
-    sc = _load(tmp_path, BASE)
+    sc = load_text(tmp_path, BASE)
     pid = derived_pid_section(sc)
     lift = pid["flare"].pop("lift")
 
@@ -80,10 +66,10 @@ def test_the_pid_baseline_needs_a_pid_for_the_lift_loop_when_it_is_flown(tmp_pat
         lines.append(f"    speed: {p['speed']}")
         return "\n".join(lines) + "\n"
 
-    err = _error(tmp_path, BASE + section(pid))
+    err = refused(tmp_path, BASE + section(pid))
     assert err.key == "autopilot.pid" and "a PID for flare.lift is missing" in err.detail
     pid["flare"]["lift"] = lift
-    assert _load(tmp_path, BASE + section(pid)).autopilot.pid.flare.lift.kp == lift["kp"]
+    assert load_text(tmp_path, BASE + section(pid)).autopilot.pid.flare.lift.kp == lift["kp"]
     no_lift = BASE.replace("    lift: {su: 0.25, s1_e: 0.286, s1_edot: 0.057}\n", "")
-    err = _error(tmp_path, no_lift + section(pid))
+    err = refused(tmp_path, no_lift + section(pid))
     assert "a PID for flare.lift is given, but there is no autopilot.flare.lift" in err.detail

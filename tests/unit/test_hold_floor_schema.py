@@ -5,32 +5,20 @@ is a one-line ``ScenarioError`` naming file, line and key."""
 import math
 
 import pytest
+from schema_case import kernel_ap, load_text, refused
 
-from autoland.errors import ScenarioError
-from autoland.scenario import load_scenario
 from autoland.scenario.loader import PROJECT_DIR
-from autoland.sim.build import build_autopilot, build_plant
 
 BASE = (f"extends: {PROJECT_DIR / 'scenarios' / 'transport' / 'autoland_jsbsim.yaml'}\n"
         "name: hold floor\nguidance:\n  flare: {hold_height_ft: 4.0, hold_pitch_min_deg: 2.5}\n")
 
 
-def _load(tmp_path, text: str):
-    p = tmp_path / "s.yaml"
-    p.write_text(text)
-    return load_scenario(p)
-
-
-def _kernel_floor_rad(sc) -> float:
-    return float(build_autopilot(sc, build_plant(sc))._w[0].ap["flare_hold_pitch_min_rad"])
-
-
 def test_the_floor_reaches_the_kernel_in_radians(tmp_path):
-    sc = _load(tmp_path, BASE)
+    sc = load_text(tmp_path, BASE)
     assert sc.guidance.flare.hold_pitch_min_deg == 2.5
-    assert _kernel_floor_rad(sc) == pytest.approx(math.radians(2.5), rel=1e-15)
-    free = _load(tmp_path, BASE.replace(", hold_pitch_min_deg: 2.5", ""))
-    assert _kernel_floor_rad(free) == -math.inf
+    assert kernel_ap(sc, "flare_hold_pitch_min_rad") == pytest.approx(math.radians(2.5), rel=1e-15)
+    free = load_text(tmp_path, BASE.replace(", hold_pitch_min_deg: 2.5", ""))
+    assert kernel_ap(free, "flare_hold_pitch_min_rad") == -math.inf
 
 
 @pytest.mark.parametrize("old, new, key, words", [
@@ -39,9 +27,6 @@ def test_the_floor_reaches_the_kernel_in_radians(tmp_path):
      "less than or equal to 30"),
 ])
 def test_the_floor_without_the_hold_or_out_of_range_is_refused(tmp_path, old, new, key, words):
-    with pytest.raises(ScenarioError) as err:
-        _load(tmp_path, BASE.replace(old, new, 1))
-    e = err.value
-    assert "\n" not in str(e)
+    e = refused(tmp_path, BASE.replace(old, new, 1))
     assert e.key == key and words in e.detail, str(e)
     assert e.line == 4 and e.path.endswith("s.yaml")

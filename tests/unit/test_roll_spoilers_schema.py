@@ -3,24 +3,17 @@ spoilers reads, and each way of getting it wrong a one-line ``ScenarioError`` na
 line and key."""
 
 import pytest
+from schema_case import load_text, refused
 
-from autoland.errors import ScenarioError
 from autoland.plants.jsbsim.conditions import Configuration
-from autoland.scenario import load_scenario
 from autoland.sim.build import build_plant
 
 BASE = "name: roll spoilers\nplant: {kind: jsbsim, aircraft: transport, spoilers: 0.2, " \
        "roll_spoilers: 0.3}\n"
 
 
-def _load(tmp_path, text: str):
-    p = tmp_path / "s.yaml"
-    p.write_text(text)
-    return load_scenario(p)
-
-
 def test_the_gain_reaches_the_plant(tmp_path):
-    sc = _load(tmp_path, BASE)
+    sc = load_text(tmp_path, BASE)
     assert sc.plant.roll_spoilers == 0.3
     plant = build_plant(sc)
     assert plant.config == Configuration(gear_down=True, flaps=None, cg_frac_cbar=None,
@@ -38,10 +31,7 @@ def test_the_gain_reaches_the_plant(tmp_path):
 def test_roll_spoilers_without_what_they_need_are_refused_at_their_key(tmp_path, old, new,
                                                                        words):
     assert old in BASE
-    with pytest.raises(ScenarioError) as err:
-        _load(tmp_path, BASE.replace(old, new, 1))
-    e = err.value
-    assert "\n" not in str(e)
+    e = refused(tmp_path, BASE.replace(old, new, 1))
     assert e.key == "plant.roll_spoilers" and words in e.detail, str(e)
     assert e.line == 2 and e.path.endswith("s.yaml")
 

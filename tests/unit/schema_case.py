@@ -1,0 +1,30 @@
+"""Helpers of the scenario-schema tests: a scenario from YAML text, what the kernel's
+autopilot record holds for it, and the one-line refusal of a bad one."""
+
+from pathlib import Path
+
+import pytest
+
+from autoland.errors import ScenarioError
+from autoland.scenario import load_scenario
+from autoland.sim.build import build_autopilot, build_plant
+
+
+def load_text(tmp_path: Path, text: str):
+    """The scenario of YAML ``text``, written to ``tmp_path / "s.yaml"`` and loaded."""
+    p = tmp_path / "s.yaml"
+    p.write_text(text)
+    return load_scenario(p)
+
+
+def kernel_ap(sc, key: str) -> float:
+    """The autopilot record's field ``key`` (kernel units) as built for scenario ``sc``."""
+    return float(build_autopilot(sc, build_plant(sc))._w[0].ap[key])
+
+
+def refused(tmp_path: Path, text: str) -> ScenarioError:
+    """The ``ScenarioError`` loading ``text`` raises, checked to be one line."""
+    with pytest.raises(ScenarioError) as err:
+        load_text(tmp_path, text)
+    assert "\n" not in str(err.value)
+    return err.value
