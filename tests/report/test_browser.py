@@ -29,7 +29,9 @@ import time
 from pathlib import Path
 
 import pytest
+from click.testing import CliRunner
 
+from autoland.cli import main
 from autoland.report.files import write_run
 from autoland.report.html import write_html
 from autoland.scenario import load_scenario
@@ -170,9 +172,11 @@ class Browser:
             raise AssertionError(f"chromium: {method}: {reply['error']}")
         return reply.get("result", {})
 
-    def open(self, path: Path, screenshot: Path | None = None, width: int = 1200) -> dict:
+    def open(self, path: Path, screenshot: Path | None = None, width: int = 1200,
+             extra: str | None = None) -> dict:
         """Load ``path`` (a file) in a fresh tab; return the page's facts (images, resources,
-        scripts, title, first h1, table cells), plus every request and every blocked one."""
+        scripts, title, first h1, table cells), plus every request and every blocked one,
+        and with ``extra`` (a JavaScript expression giving JSON text) its value."""
         self.requests, self.blocked = [], []
         target = self.call("Target.createTarget", {"url": "about:blank"})["targetId"]
         s = self.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
@@ -197,6 +201,9 @@ class Browser:
         facts["layout"] = json.loads(self.call("Runtime.evaluate", {
             "expression": f"(function () {{ {BOX} return {LAYOUT}; }})()",
             "returnByValue": True}, s)["result"]["value"])
+        if extra is not None:
+            facts["extra"] = json.loads(self.call("Runtime.evaluate", {
+                "expression": extra, "returnByValue": True}, s)["result"]["value"])
         if screenshot is not None:
             size = self.call("Page.getLayoutMetrics", None, s)["cssContentSize"]
             self.call("Emulation.setDeviceMetricsOverride",
@@ -235,6 +242,44 @@ def fresh_run(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("run") / "flare"
     write_run(simulate(sc), out)
     return out
+
+
+@pytest.fixture(scope="module")
+def fresh_batch(tmp_path_factory) -> Path:
+    """The batch page of 60 members of the linear flare judged by the transport class's
+    specs (touchdown quantities with long names, a tail fit and its basis under each)."""
+    d = tmp_path_factory.mktemp("batch")
+    shutil.copy(FLARE, d / "flare_linear.yaml")
+    (d / "mc.yaml").write_text(
+        "extends: flare_linear.yaml\nname: flare campaign\nspec_defaults: transport\n"
+        "monte_carlo:\n  runs: 60\n  seed: 5\n  dispersions:\n"
+        "    initial.h_ft: {normal: {std: 1.5}}\n")
+    out = d / "out"
+    r = CliRunner().invoke(main, ["batch", str(d / "mc.yaml"), "--out", str(out),
+                                  "--workers", "1", "--figures", "none", "-q"])
+    assert r.exit_code in (0, 1), r.output
+    return out
+
+
+STATS_WIDTH = """JSON.stringify((function () {
+  var wrap = document.querySelector('table.stats').parentElement;
+  var t = document.querySelector('table.stats').getBoundingClientRect();
+  return {scroll: wrap.scrollWidth, client: wrap.clientWidth, right: t.right,
+          main: document.querySelector('main').getBoundingClientRect().right,
+          quantity: Array.from(document.querySelectorAll('table.stats tbody td.mono'))
+              .map(e => e.innerHTML).filter(h => h.indexOf('touchdown') === 0)[0]};
+})())"""
+
+
+def test_the_batch_statistics_table_fits_the_page(browser, fresh_batch, tmp_path):
+    """At the page's own width every column of the statistics table is on the page (no
+    scrolling inside it), the quantity names breaking only after their dots."""
+    page = browser.open(fresh_batch / "index.html", screenshot=tmp_path / "batch.png",
+                        width=1280, extra=STATS_WIDTH)
+    w = page["extra"]
+    assert w["scroll"] <= w["client"], w
+    assert w["right"] <= w["main"], w
+    assert ".<wbr>" in w["quantity"], w
 
 
 def test_chromium_is_installed():
