@@ -475,7 +475,7 @@ def test_csv_text_cells_are_neutralized_and_numbers_are_not(value, cell):
 
 def test_sigterm_while_run_writes_its_files_leaves_no_hidden_file(tmp_path):
     scenario = PROJECT_DIR / "scenarios" / "paper" / "glide_linear.yaml"   # 8 figures
-    for attempt in range(3):
+    for attempt in range(6):
         out = tmp_path / f"out{attempt}"
         proc = subprocess.Popen([sys.executable, "-m", "autoland.cli", "-q", "run",
                                  str(scenario), "--out", str(out)],
@@ -489,9 +489,15 @@ def test_sigterm_while_run_writes_its_files_leaves_no_hidden_file(tmp_path):
                 break
             time.sleep(0.002)
         _, stderr = proc.communicate(timeout=60)
+        if caught and proc.returncode == 0:
+            # the last file was renamed into place and the run ended before the signal
+            # reached it: a finished run, complete and with no hidden file; try again
+            assert not hidden_files(out) and "Traceback" not in stderr, stderr
+            caught = False
+            continue
         if caught:
             break
-    assert caught, "never saw a file being written"
+    assert caught, "never caught a run while it wrote a file"
     assert proc.returncode == 130 and "Traceback" not in stderr, stderr
     assert stderr.strip().splitlines()[-1] == "autoland: interrupted"
     assert not hidden_files(out)
