@@ -27,8 +27,8 @@ def command(w):
     construction; with ``flare_elevator_filter_s`` about the glide's command low-passed,
     the entry frame's difference from it faded out over that time); with direct lift, the
     lift loop (the flare's lift FLC) turns the same error and rate into a spoiler increment
-    on the trim's. Sets the elevator parts, the
-    spoiler increment, the commands and the telemetry's law height."""
+    on the trim's. Sets the elevator parts, the spoiler increment, the commands and the
+    telemetry's law height."""
     s, ap, m = w.cur, w.ap, w.apm
     tf_s = s.t_s - m.t_flare_s
     m.h_cmd_ft = flare_law.height_ft(ap.flare_h0_ft, ap.flare_tau_s, ap.flare_aim_ft, tf_s)
