@@ -32,8 +32,9 @@ the ground the throttle goes to idle, the ground spoilers deploy, the deviation 
 last output fades out over ``handover_s`` (dropping it in one frame is a step of elevator
 whose tail lift lifts the wheels off again), and the pitch FLC lowers the nose: its
 attitude command falls from the touchdown pitch at ``derotation_rps`` to zero. With a
-rollout, the brakes go on, the rudder and nose wheel steer for the centreline, and the
-run is done below the stop speed.
+rollout, the brakes go on (a fixed command, or the autobrake's on a deceleration:
+:mod:`~autoland.kernel.brakes`), the rudder and nose wheel steer for the centreline, and
+the run is done below the stop speed.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ from numba import njit
 
 from autoland.guidance import flare as flare_law
 from autoland.guidance.glidepath import deviation_rate_fps
-from autoland.kernel import controllers, flare_sink, lateral
+from autoland.kernel import brakes, controllers, flare_sink, lateral
 from autoland.kernel.events import event
 from autoland.kernel.layout import (
     C_FLARE_DEV,
@@ -149,6 +150,7 @@ def reset(w) -> None:
     m.throttle_prev = ap.trim_throttle
     m.t_rollout_s = 0.0
     m.de1_rollout_deg = 0.0
+    brakes.reset(w)
     if ap.start_in_flare != 0.0:
         _enter_flare(w, 0.0, CA_START_IN_FLARE, 0.0, False)
     _telemetry(w)
@@ -185,7 +187,7 @@ def _ground(w) -> None:
     brake = steer = 0.0
     aileron, rudder = _lateral_or_trim(w)
     if m.phase == ROLLOUT and ap.has_rollout != 0.0:
-        brake = ap.rollout_brake
+        brake = brakes.command(w) if ap.has_autobrake != 0.0 else ap.rollout_brake
         steer = max(-1.0, min(1.0, -rudder * ap.steer_per_rudder_deg))
         if m.done == 0.0 and s.vg_fps < ap.rollout_stop_fps:
             m.done = 1.0

@@ -143,6 +143,9 @@ FLARE_FLOOR_RATE_RPS = 0.0349
 #: the frame-to-frame difference, which turbulence would otherwise turn into a rudder that
 #: beats between its stops.
 SIDESLIP_RATE_FILTER_S = 0.1
+#: The autobrake's deceleration: the same first-order filter on the ground speed's
+#: frame-to-frame fall (the gear's strut and tyre dynamics ring in it at 120 Hz).
+DECEL_FILTER_S = 0.2
 MAX_EVENTS = 64
 
 #: The autopilot's controller slots (``w.ctl``).

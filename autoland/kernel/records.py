@@ -80,6 +80,13 @@ AUTOPILOT = _dtype((
     ("has_rollout", F8, "brake and steer after the nose gear is down (0/1)"),
     ("rollout_brake", F8, "rollout brake command 0-1"),
     ("rollout_stop_fps", F8, "the run stops below this ground speed [ft/s]"),
+    ("has_autobrake", F8, "the rollout's brakes hold a deceleration (0: rollout_brake)"),
+    ("autobrake_decel_fps2", F8, "the autobrake's least deceleration [ft/s^2]"),
+    ("autobrake_stop_x_ft", F8, "it stops the aircraft by this x [ft] where its setting "
+     "would not (inf: the setting alone)"),
+    ("autobrake_brake_max", F8, "its largest brake command 0-1"),
+    ("autobrake_kp", F8, "its brake command per ft/s^2 of deceleration short"),
+    ("autobrake_ki", F8, "its integral's rate per ft/s^2 short [1/s]"),
     ("steer_per_rudder_deg", F8, "nose-wheel command per degree of rudder"),
     ("rollout_align_main", F8, "the rollout's lateral law (rudder on the heading the "
      "centreline asks for) from main-gear contact (1) or from nose-gear contact (0)"),
@@ -187,6 +194,9 @@ AUTOPILOT_MEMORY = _dtype((
      "beta) (0/1)"),
     ("t_rollout_s", F8, "nose-gear contact time [s]"),
     ("de1_rollout_deg", F8, "pitch FLC output then [deg] (faded out on the rollout)"),
+    ("vg_prev_fps", F8, "autobrake: last frame's ground speed [ft/s]; NaN: none"),
+    ("decel_fps2", F8, "autobrake: the ground speed's rate of fall, filtered [ft/s^2]"),
+    ("brake_i", F8, "autobrake: its integral, 0 to autobrake_brake_max"),
 ))
 
 LOOP = _dtype((

@@ -39,11 +39,35 @@ _Step = between(DT_MIN_S, DT_MAX_S)
 _Duration = between(0.0, TIME_MAX_S, lo_open=True)
 
 
+class AutobrakeConfig(_Strict):
+    """An autobrake (beyond the paper): from nose-gear contact the wheel brakes hold a
+    deceleration, the setting's or, where more is needed, the one that stops the aircraft
+    ``stop_margin_ft`` before the runway's end (brake to stop); a PI law on the ground
+    speed's rate, its integral kept inside 0 to ``brake_max``."""
+
+    decel_fps2: Annotated[float, Field(gt=0.0, le=20.0)] = Field(
+        6.0, description="the least deceleration it brakes to [ft/s^2] (an airliner's "
+        "autobrake settings run from about 4 to 11; the aerodynamic and rolling drag count)")
+    stop_margin_ft: Annotated[float, Field(ge=0.0, le=5000.0)] | None = Field(
+        1000.0, description="where the setting would not stop it this far before the runway's "
+        "end [ft], it brakes to the deceleration that does, v^2 / (2 x the distance left); "
+        "past that point it brakes at brake_max; null: the setting alone")
+    brake_max: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
+        1.0, description="the largest brake command, 0-1")
+    kp_per_fps2: Annotated[float, Field(ge=0.0, le=1.0)] = Field(
+        0.02, description="brake command per ft/s^2 of deceleration short of the target")
+    ki_per_fps3: Annotated[float, Field(gt=0.0, le=10.0)] = Field(
+        0.3, description="its integral's rate per ft/s^2 short of the target [1/s]")
+
+
 class RolloutConfig(_Strict):
     """After the nose gear is down: brakes, steering for the centreline, stop."""
 
     brake: Annotated[float, Field(ge=0.0, le=1.0)] = Field(
-        0.5, description="wheel-brake command on both mains, 0-1")
+        0.5, description="wheel-brake command on both mains, 0-1 (without an autobrake)")
+    autobrake: AutobrakeConfig | None = Field(
+        None, description="the brakes on a deceleration, not a fixed command (beyond the "
+        "paper): see its keys; brake is then unused")
     stop_speed_kt: Annotated[float, Field(ge=0.0, le=200.0)] = Field(
         5.0, description="the run ends when the ground speed falls below this [kt]")
     elevator: Literal["hold", "fade"] = Field(

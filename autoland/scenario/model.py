@@ -199,6 +199,17 @@ class Scenario(_Strict):
         return self
 
     @model_validator(mode="after")
+    def _autobrake_stops_on_the_runway(self):
+        ro = self.guidance.rollout
+        ab = ro.autobrake if ro is not None else None
+        if ab is not None and ab.stop_margin_ft is not None \
+                and ab.stop_margin_ft >= self.runway.length_ft:
+            raise _error_at(("guidance", "rollout", "autobrake", "stop_margin_ft"),
+                            ab.stop_margin_ft, f"{ab.stop_margin_ft:g} ft is not inside the "
+                            f"runway's {self.runway.length_ft:g} ft (runway.length_ft)")
+        return self
+
+    @model_validator(mode="after")
     def _flare_has_controllers(self):
         if self.guidance.flare is not None and self.autopilot.flare is None:
             raise ValueError("guidance.flare needs autopilot.flare controllers")

@@ -128,6 +128,18 @@ def _loop(ap, name: str, cfg: FLCConfig, rules, scale: float) -> FuzzyLoop | PID
                      s, cfg.ki * scale, (cfg.i_max or 0.0) * scale)
 
 
+def _autobrake(ab, runway_length_ft: float) -> dict:
+    """The autobrake's kernel parameters (``ab`` an AutobrakeConfig or None)."""
+    if ab is None:
+        return {"has_autobrake": False, "autobrake_decel_fps2": 0.0,
+                "autobrake_stop_x_ft": math.inf, "autobrake_brake_max": 0.0,
+                "autobrake_kp": 0.0, "autobrake_ki": 0.0}
+    stop_x = math.inf if ab.stop_margin_ft is None else runway_length_ft - ab.stop_margin_ft
+    return {"has_autobrake": True, "autobrake_decel_fps2": ab.decel_fps2,
+            "autobrake_stop_x_ft": stop_x, "autobrake_brake_max": ab.brake_max,
+            "autobrake_kp": ab.kp_per_fps2, "autobrake_ki": ab.ki_per_fps3}
+
+
 def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = None
                     ) -> PaperAutopilot:
     """The paper's autopilot of ``sc`` for ``plant``; ``su_scale`` multiplies the output
@@ -175,6 +187,7 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         "rollout_rudder_gain": ro.rudder_gain if ro is not None else 1.0,
         "rollout_align_main": ro is not None and ro.lateral_from == "main_gear",
         "rollout_stop_fps": ro.stop_speed_kt * KT_TO_FPS if ro is not None else 0.0,
+        **_autobrake(ro.autobrake if ro is not None else None, sc.runway.length_ft),
         "steer_per_rudder_deg": (1.0 / plant.rudder_travel_deg
                                  if ro is not None else 0.0),
         "has_lateral": lat is not None,
