@@ -150,19 +150,12 @@ class RunItem(_ScenarioItem):
 
 
 def limit_text(spec) -> str:
-    """A spec's bound and window as text, e.g. ``|x| <= 2 (during track, after capture +
+    """A spec's bound and window as text, e.g. ``|d| <= 2 (during track, after capture +
     10 s)``."""
     from autoland.specs import window_text
-    from autoland.textfmt import short
+    from autoland.textfmt import bound_text, short
 
-    if spec.abs_max is not None:
-        bound = f"|x| <= {short(spec.abs_max)}"
-    elif spec.min is not None and spec.max is not None:
-        bound = f"{short(spec.min)} <= x <= {short(spec.max)}"
-    elif spec.min is not None:
-        bound = f"x >= {short(spec.min)}"
-    else:
-        bound = f"x <= {short(spec.max)}"
+    bound = bound_text(spec.quantity, spec.min, spec.max, spec.abs_max)
     window = window_text(spec, short)
     return bound + (f" ({window})" if window else "")
 

@@ -10,7 +10,8 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from autoland.plots.facts import Drawn, unit_of
+from autoland.plots.facts import Drawn
+from autoland.textfmt import unit_of
 from autoland.plots.numbering import file_name, title
 
 #: Every figure has one size, so that a page lays them out in a grid without gaps.

@@ -7,28 +7,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from autoland.textfmt import bound_text, unit_of
+
 #: The paper's numbering schemes: the transport's Figs. 7-16 (section IV.A, the linear
 #: model; the project's transport on JSBSim flies the same case) and the F-16's
 #: Figs. 17-24 (section IV.B).
 NUMBERINGS = ("transport", "f16", "")
-
-_UNITS = (
-    ("_fps2", "ft/s\u00b2"), ("_fps", "ft/s"), ("_ft", "ft"), ("_rad", "rad"), ("_rps", "rad/s"),
-    ("_deg", "deg"), ("_dps", "deg/s"), ("_kt", "kt"), ("_s", "s"),
-)
-
-
-def unit_of(quantity: str) -> str:
-    """The unit a quantity's name carries (``d_ft`` ft, ``event.capture`` s...)."""
-    if quantity.startswith("event."):
-        return "s"
-    key = quantity.rpartition(".")[2]
-    if key.startswith("throttle"):
-        return "0-1"
-    for suffix, unit in _UNITS:
-        if key.endswith(suffix):
-            return unit
-    return ""
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,15 +53,13 @@ class Limit:
 
     @property
     def bound_text(self) -> str:
-        """The bound in symbols with its unit: ``|x| <= 5 ft``, ``0 <= x <= 15 deg``."""
+        """The bound in symbols with its unit: ``|y| <= 5 ft``, ``0 <= pitch <= 15 deg``."""
         lo, hi = self.lo, self.hi
         unit = unit_of(self.quantity)
-        unit = f" {unit}" if unit and unit != "0-1" else ""
-        if lo is not None and hi is not None and lo == -hi:
-            return f"|x| \u2264 {hi:g}{unit}"
-        if lo is not None and hi is not None:
-            return f"{lo:g} \u2264 x \u2264 {hi:g}{unit}"
-        return f"x \u2265 {lo:g}{unit}" if lo is not None else f"x \u2264 {hi:g}{unit}"
+        both = lo is not None and hi is not None and lo == -hi
+        return bound_text(self.quantity, None if both else lo, None if both else hi,
+                          hi if both else None, fmt=lambda v: f"{v:g}", le="\u2264",
+                          ge="\u2265", unit="" if unit == "0-1" else unit)
 
 
 @dataclass(frozen=True, slots=True)

@@ -10,10 +10,10 @@ import math
 from importlib import metadata
 from pathlib import Path
 
-from autoland.plots.facts import unit_of
 from autoland.report.echo import echo_context
 from autoland.report.listing import figure_list, file_rows
 from autoland.specs import replaced_text, window_text
+from autoland.textfmt import bound_text, symbol_of, unit_of
 
 _TOUCHDOWN_LABELS = {
     "t_s": "time", "sink_rate_fps": "sink rate", "pitch_deg": "pitch attitude",
@@ -41,17 +41,11 @@ def fmt_num(v, digits: int = 4) -> str:
     return str(v)
 
 
-def _bound(spec_cfg: dict | None, limit) -> str:
+def _bound(spec_cfg: dict | None, limit, quantity: str) -> str:
     if spec_cfg is None:
         return f"limit {fmt_num(limit)}"
-    lo, hi, am = spec_cfg.get("min"), spec_cfg.get("max"), spec_cfg.get("abs_max")
-    if am is not None:
-        return f"|x| \u2264 {fmt_num(am)}"
-    if lo is not None and hi is not None:
-        return f"{fmt_num(lo)} \u2264 x \u2264 {fmt_num(hi)}"
-    if lo is not None:
-        return f"x \u2265 {fmt_num(lo)}"
-    return f"x \u2264 {fmt_num(hi)}"
+    return bound_text(quantity, spec_cfg.get("min"), spec_cfg.get("max"),
+                      spec_cfg.get("abs_max"), fmt=fmt_num, le="\u2264", ge="\u2265")
 
 
 def _window(spec_cfg: dict | None, quantity: str) -> str:
@@ -62,11 +56,11 @@ def _window(spec_cfg: dict | None, quantity: str) -> str:
     return window_text(spec_cfg, fmt_num).replace("<=", "\u2264") or "whole run"
 
 
-def _measured_kind(spec_cfg: dict | None) -> str:
+def _measured_kind(spec_cfg: dict | None, quantity: str) -> str:
     if spec_cfg is None:
         return ""
     if spec_cfg.get("abs_max") is not None:
-        return "max |x|"
+        return f"max |{symbol_of(quantity)}|"
     if spec_cfg.get("min") is not None and spec_cfg.get("max") is not None:
         return "range"
     return "min" if spec_cfg.get("min") is not None else "max"
@@ -107,9 +101,10 @@ def spec_rows(summary: dict, scenario: dict | None) -> list[dict]:
             "quantity": quantity,
             "unit": unit_of(quantity),
             "window": _window(cfg, quantity),
-            "bound": _bound(cfg, v.get("limit")),
+            "bound": _bound(cfg, v.get("limit"), quantity),
             "limit": fmt_num(v.get("limit")),
-            "measured_kind": _measured_kind(cfg) if v.get("value") is not None else "",
+            "measured_kind": (_measured_kind(cfg, quantity) if v.get("value") is not None
+                              else ""),
             "value": fmt_num(v.get("value")),
             "margin": None if margin is None else f"{margin:+.3g}",
             "margin_negative": margin is not None and margin < 0,

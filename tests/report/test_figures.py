@@ -114,9 +114,9 @@ def test_every_spec_bound_is_drawn_on_the_panel_it_bounds_over_its_window(f16, f
                                             figure_facts(glide)) if d.name == "fig12_elevator")
     rate = _limit_lines(elevator.figure.axes[1])       # 33 deg/s against 40: drawn
     assert [(label, ys) for label, ys, _ in rate] == [
-        ("elevator rate: |x| \u2264 40 deg/s", [-40.0, 40.0])]
+        ("elevator rate: |elevator_rate| \u2264 40 deg/s", [-40.0, 40.0])]
     (label, ys, spans), = _limit_lines(elevator.figure.axes[0])
-    assert label == "elevator inside servo limit: |x| \u2264 20.5 deg" and ys == [-20.5, 20.5]
+    assert label == "elevator inside servo limit: |de_cmd| \u2264 20.5 deg" and ys == [-20.5, 20.5]
     d_dev = next(d for d in draw_figures("auto", glide.timeseries, glide.events,
                                          figure_facts(glide)) if d.name == "fig08_deviation")
     (label, ys, spans), = _limit_lines(d_dev.figure.axes[0])
@@ -124,7 +124,7 @@ def test_every_spec_bound_is_drawn_on_the_panel_it_bounds_over_its_window(f16, f
     assert spans[0][0] == pytest.approx(_t(glide, "capture") + 10.0, abs=0.03)   # its window
     assert "after capture + 10 s" in d_dev.caption
     notes = [t.get_text() for t in f16_figures["fig23_elevator"].figure.axes[1].texts]
-    assert notes == [f"{arrow} off scale: elevator rate |x| \u2264 60 deg/s"  # +-4 against 60
+    assert notes == [f"{arrow} off scale: elevator rate |elevator_rate| \u2264 60 deg/s"  # +-4 against 60
                      for arrow in ("\u2191", "\u2193")]
     t_td, t_end = _t(f16, "touchdown"), f16.timeseries["t_s"].iloc[-1]
     (label, ys, spans), = _limit_lines(f16_figures["rollout"].figure.axes[0])
@@ -147,7 +147,7 @@ def test_a_bound_far_from_the_data_is_named_not_drawn(tmp_path):
                if d.name == "fig08_deviation").figure.axes[0]
     assert dev.get_ylim()[1] < 400.0                      # the curve keeps its scale
     notes = [t.get_text() for t in dev.texts]
-    assert any(n.startswith("\u2191 off scale: loose |x| \u2264 5000 ft") for n in notes)
+    assert any(n.startswith("\u2191 off scale: loose |d| \u2264 5000 ft") for n in notes)
 
 
 def test_event_labels_never_overlap(f16_figures):

@@ -75,7 +75,7 @@ def test_a_failed_spec_reports_quantity_value_and_limit(pytester):
     result.assert_outcomes(passed=3, failed=1)
     out = result.stdout.str()
     result.stdout.re_match_lines([
-        r"spec 'too soft' failed: touchdown.sink_rate_fps = 1\.\d+, limit x <= 0\.5$"])
+        r"spec 'too soft' failed: touchdown.sink_rate_fps = 1\.\d+, limit sink_rate <= 0\.5$"])
     assert "Traceback" not in out and "pytest_plugin.py" not in out
 
 
@@ -144,9 +144,9 @@ def test_a_failed_run_fails_its_run_item_with_the_reason(pytester):
     result.stdout.re_match_lines([
         r"run failed: diverged at t = [\d.]+ s: airspeed [\d.]+ ft/s below 50.0 ft/s$",
         r"spec 'soft touchdown' not met: touchdown.sink_rate_fps = no touchdown: the run "
-        r"failed \(diverged at t = [\d.]+ s: .*\), limit x <= 2$",
+        r"failed \(diverged at t = [\d.]+ s: .*\), limit sink_rate <= 2$",
         # passed on the part flown, but not judged on a failed run
-        r"spec 'path held' not met: d_ft = [\d.]+, limit \|x\| <= 1e\+05; on a run that "
+        r"spec 'path held' not met: d_ft = [\d.]+, limit \|d\| <= 1e\+05; on a run that "
         r"failed .*"])
 
 

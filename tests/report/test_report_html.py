@@ -102,7 +102,7 @@ def test_the_page_shows_status_verdicts_events_phases_and_the_scenario(run_dir):
     for spec in summary["specs"]:
         assert spec["name"] in text
     assert text.count("PASS") >= 1 and text.count("FAIL") >= 3
-    assert "|x| ≤ 1000" in text and "t > 1 s" in text  # bound and window from the scenario
+    assert "|d| ≤ 1000" in text and "t > 1 s" in text  # bound and window from the scenario
     assert "no touchdown" in text  # the verdict's detail
     assert "No touchdown in this run." in text
     assert "track 0 5 5 |d| and |gamma - gamma_d| inside tolerance since t = 0.00 s" in text
