@@ -54,12 +54,20 @@
 # members of seed 1616 in moderate turbulence 295 pass against 291 (2 s: 292, 4 s: 293);
 # on the campaign's seed 2026 991 against 982 (landings over 10 ft/s 14 -> 8, the hardest
 # 15.3 -> 12.2 ft/s, bounces 2 -> 0), on 100 members of seed 8 99 against 99.
+# The rollout brakes with the autobrake (guidance.rollout.autobrake), not the fixed 0.5: at
+# least 8 ft/s^2, and more where that would not stop it 1000 ft before the runway's end.
+# The approach's additive lands it at up to 335 ft/s over the ground, up to 2534 ft past
+# the threshold, and the fixed brake rolled on up to 9062 ft of the 10,000. On 200 members
+# of seed 8080 on an 8000-ft runway the fixed brake passed 189 (10 ran off the end), the
+# autobrake 199 (stopped by 6997 ft); on a 7000-ft runway 132 (67 ran off) against 199
+# (by 6229 ft: the brakes at their stop short of it). On the campaign's 1000: 991 either
+# way, the stops at 4594-8996 ft against 4180-9062.
 extends: landing_jsbsim.yaml
 name: F-16 autoland, certification-style campaign
 description: >
   The F-16's envelope approach: trimmed at 180 KCAS on the glide path, the cg 1500 ft above
   the runway, wings level on the runway heading; glide path, a sink-rate flare, the throttle
-  retarded from 50 ft, touchdown, rollout on the centreline with the brakes on to a stop;
+  retarded from 50 ft, touchdown, rollout on the centreline with the autobrake to a stop;
   1000 members dispersed over the envelope.
 initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 180.0, phi_rad: 0.0, psi_rad: 0.0}
 autopilot:
@@ -71,6 +79,7 @@ autopilot:
     pitch: {su: 15.0, s1_e: 15.5, s1_edot: 7.5}
 guidance:
   flare: {retard_height_ft: 50.0, hold_height_ft: 5.0}
+  rollout: {autobrake: {decel_fps2: 8.0, stop_margin_ft: 1000.0}}
 environment:
   wind: {headwind_kt: 0.0, crosswind_kt: 0.0, shear: log}
   turbulence: {model: dryden, severity: light}
