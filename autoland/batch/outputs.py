@@ -24,8 +24,8 @@ from autoland.batch.stats import (
 )
 from autoland.batch.table import write_summary_csv
 from autoland.fsutil import write_json
-from autoland.textfmt import unit_of
 from autoland.scenario.keys import value_at as scenario_value
+from autoland.textfmt import unit_of
 
 TOUCHDOWN_FIGURES = ("sink_rate_fps", "pitch_deg", "airspeed_fps", "x_ft", "y_ft", "bank_deg",
                      "bounces")

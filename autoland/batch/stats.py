@@ -34,6 +34,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from autoland.textfmt import bound_text
+
 PERCENTILES = (1, 5, 50, 95, 99)
 #: Quantities that count (whole numbers): no distribution is fitted to them.
 COUNT_QUANTITIES = ("touchdown.bounces",)
@@ -139,6 +141,7 @@ class SideStats:
     failures: int = 0
     tail: TailEstimate | None = None
     p_normal: float | None = None
+    absolute: bool = False    # the side of an abs_max spec: the values are |quantity|
 
     @property
     def missing(self) -> int:
@@ -188,8 +191,13 @@ class SideStats:
 
     @property
     def bound(self) -> str:
-        """The side as text, ``x <= 2`` or ``x >= 0.5``."""
-        return f"x {'<=' if self.side == 'max' else '>='} {self.limit:g}"
+        """The side as text, its quantity by name: ``sink_rate <= 6``, ``x >= 200``,
+        ``|y| <= 27``."""
+        lo, hi = (None, self.limit) if self.side == "max" else (self.limit, None)
+        if self.absolute:
+            lo = hi = None
+        return bound_text(self.quantity, lo, hi, self.limit if self.absolute else None,
+                          fmt=lambda v: f"{v:g}")
 
 
 def sides_of(spec) -> list[tuple[str, float]]:
@@ -223,9 +231,10 @@ def is_count(quantity: str) -> bool:
 
 
 def side_statistics(name: str, quantity: str, side: str, limit: float, values,
-                    failures: int = 0) -> SideStats:
-    """The statistics of one side over ``values`` (``None`` for a run without one); a
-    count (:func:`is_count`) gets no tail or normal fit, only what was observed."""
+                    failures: int = 0, absolute: bool = False) -> SideStats:
+    """The statistics of one side over ``values`` (``None`` for a run without one; the
+    magnitudes of the quantity where ``absolute``, an abs_max spec's side); a count
+    (:func:`is_count`) gets no tail or normal fit, only what was observed."""
     runs = len(values)
     x = np.array([v for v in values if v is not None], dtype=float)
     n = int(x.size)
@@ -236,7 +245,8 @@ def side_statistics(name: str, quantity: str, side: str, limit: float, values,
     return SideStats(
         name, quantity, side, float(limit), runs, n,
         float(np.mean(x)) if n else None, float(np.std(x, ddof=1)) if n > 1 else None,
-        pct, int(np.sum(z > 0.0)), failures, tail, None if count else normal_exceedance(z))
+        pct, int(np.sum(z > 0.0)), failures, tail, None if count else normal_exceedance(z),
+        absolute)
 
 
 def campaign_statistics(records, specs) -> list[SideStats]:
@@ -249,7 +259,8 @@ def campaign_statistics(records, specs) -> list[SideStats]:
         failures = sum(1 for v in verdicts if v is None or not v.get("passed"))
         for side, limit in sides_of(spec):
             values = [None if v is None else side_value(v.get("value"), side) for v in verdicts]
-            out.append(side_statistics(spec.name, spec.quantity, side, limit, values, failures))
+            out.append(side_statistics(spec.name, spec.quantity, side, limit, values, failures,
+                                       spec.abs_max is not None))
     return out
 
 

@@ -214,12 +214,13 @@ def _print_result(plan, result, out: Path) -> None:
                        f"{pt.count}/{pt.runs} = {pt.share:.3g}")
         stats = campaign_statistics(members, src.nominal.specs)
         width = max((len(s.name) for s in stats), default=0)
+        bound_width = max((len(s.bound) for s in stats), default=0)
         for s in stats:
             tail_text = f"{s.p_tail:.2g}" if s.p_tail is not None else "n/a"
             normal = f"{s.p_normal_runs:.2g}" if s.p_normal_runs is not None else "n/a"
             count = f"{s.beyond}+{s.missing} missing/{s.runs}" if s.missing else \
                 f"{s.beyond}/{s.runs}"
-            click.echo(f"  {s.name:<{width}} {s.bound:<14} {count:>20}  "
+            click.echo(f"  {s.name:<{width}} {s.bound:<{bound_width}} {count:>20}  "
                        f"tail {tail_text:>8}  normal {normal:>8}")
     verdict = "PASSED" if result.passed else ("INCOMPLETE" if result.interrupted or
                                               result.aborted else "FAILED")

@@ -11,8 +11,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from autoland.plots.facts import Drawn
-from autoland.textfmt import unit_of
 from autoland.plots.numbering import file_name, title
+from autoland.textfmt import unit_of
 
 #: Every figure has one size, so that a page lays them out in a grid without gaps.
 FIGSIZE_IN = (7.0, 4.3)

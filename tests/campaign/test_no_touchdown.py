@@ -39,7 +39,7 @@ def test_the_console_counts_the_members_in_the_air_as_failures(floated):
     assert n == 3                                        # members 0, 1, 2 (see the fixture)
     assert f"P(no touchdown): {n}/6" in r.output
     sink = next(line for line in r.output.splitlines()
-                if line.strip().startswith("sink rate at touchdown") and "x <= 2" in line)
+                if line.strip().startswith("sink rate at touchdown") and "sink_rate <= 2" in line)
     assert f"+{n} missing/6" in sink
     assert "no touchdown: still" in r.output
 

@@ -124,8 +124,8 @@ def test_every_spec_bound_is_drawn_on_the_panel_it_bounds_over_its_window(f16, f
     assert spans[0][0] == pytest.approx(_t(glide, "capture") + 10.0, abs=0.03)   # its window
     assert "after capture + 10 s" in d_dev.caption
     notes = [t.get_text() for t in f16_figures["fig23_elevator"].figure.axes[1].texts]
-    assert notes == [f"{arrow} off scale: elevator rate |elevator_rate| \u2264 60 deg/s"  # +-4 against 60
-                     for arrow in ("\u2191", "\u2193")]
+    assert notes == [f"{arrow} off scale: elevator rate |elevator_rate| \u2264 60 deg/s"
+                     for arrow in ("\u2191", "\u2193")]  # +-4 against 60
     t_td, t_end = _t(f16, "touchdown"), f16.timeseries["t_s"].iloc[-1]
     (label, ys, spans), = _limit_lines(f16_figures["rollout"].figure.axes[0])
     assert label.startswith("on the centreline on the rollout") and ys == [-27.0, 27.0]
