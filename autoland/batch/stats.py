@@ -193,11 +193,10 @@ class SideStats:
     def bound(self) -> str:
         """The side as text, its quantity by name: ``sink_rate <= 6``, ``x >= 200``,
         ``|y| <= 27``."""
-        lo, hi = (None, self.limit) if self.side == "max" else (self.limit, None)
         if self.absolute:
-            lo = hi = None
-        return bound_text(self.quantity, lo, hi, self.limit if self.absolute else None,
-                          fmt=lambda v: f"{v:g}")
+            return bound_text(self.quantity, abs_max=self.limit, fmt="{:g}".format)
+        lo, hi = (None, self.limit) if self.side == "max" else (self.limit, None)
+        return bound_text(self.quantity, lo, hi, fmt="{:g}".format)
 
 
 def sides_of(spec) -> list[tuple[str, float]]:

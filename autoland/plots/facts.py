@@ -56,10 +56,11 @@ class Limit:
         """The bound in symbols with its unit: ``|y| <= 5 ft``, ``0 <= pitch <= 15 deg``."""
         lo, hi = self.lo, self.hi
         unit = unit_of(self.quantity)
-        both = lo is not None and hi is not None and lo == -hi
-        return bound_text(self.quantity, None if both else lo, None if both else hi,
-                          hi if both else None, fmt=lambda v: f"{v:g}", le="\u2264",
-                          ge="\u2265", unit="" if unit == "0-1" else unit)
+        sym = {"fmt": "{:g}".format, "le": "\u2264", "ge": "\u2265",
+               "unit": "" if unit == "0-1" else unit}
+        if lo is not None and hi is not None and lo == -hi:
+            return bound_text(self.quantity, abs_max=hi, **sym)
+        return bound_text(self.quantity, lo, hi, **sym)
 
 
 @dataclass(frozen=True, slots=True)
