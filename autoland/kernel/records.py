@@ -112,6 +112,8 @@ AUTOPILOT = _dtype((
      "law's rate at the height, below this wheel height [ft] (-1: at flare_h0_ft only)"),
     ("flare_pitch_min_rad", F8, "sink-rate flare: the attitude command's floor [rad] (-inf: "
      "none)"),
+    ("flare_pitch_min_entry_rad", F8, "sink-rate flare: the attitude command's floor "
+     "relative to the attitude at entry [rad] (-inf: none)"),
     ("flare_pitch_max_rad", F8, "its ceiling [rad] (inf: none)"),
     ("flare_hold_height_ft", F8, "sink-rate flare: below this wheel height the attitude "
      "command rises no more [ft] (-1: never)"),

@@ -120,6 +120,12 @@ class FlareConfig(_Strict):
         None, description="law sink_rate: the attitude command's floor [deg], reached from "
         "the entry attitude at 2 deg/s (a balloon is not answered by pushing the nose down; "
         "the mains first); default none")
+    pitch_min_entry_deg: Annotated[float, Field(ge=-10.0, le=10.0)] | None = Field(
+        None, description="law sink_rate: the attitude command's floor relative to the "
+        "attitude at entry [deg], reached from it at 2 deg/s when above it; 0: the flare "
+        "never flies below the approach attitude, so the path loop's rate term, answering a "
+        "quick fall of the sink in a gust, cannot push the nose under it near the runway; "
+        "default none")
     hold_height_ft: Annotated[float, Field(gt=0.0, le=20.0)] | None = Field(
         None, description="law sink_rate: below this wheel height the attitude command "
         "rises no more, so the wheels meet the runway without a pitch rate that raises the "

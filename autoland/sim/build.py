@@ -204,6 +204,8 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         and fl.early_entry_max_ft is not None else -1.0,
         "flare_pitch_min_rad": math.radians(fl.pitch_min_deg) if fl is not None
         and fl.pitch_min_deg is not None else -math.inf,
+        "flare_pitch_min_entry_rad": math.radians(fl.pitch_min_entry_deg) if fl is not None
+        and fl.pitch_min_entry_deg is not None else -math.inf,
         "flare_pitch_max_rad": math.radians(fl.pitch_max_deg) if fl is not None
         and fl.pitch_max_deg is not None else math.inf,
         "flare_feedforward": fl is not None and fl.feedforward,

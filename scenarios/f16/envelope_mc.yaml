@@ -54,6 +54,17 @@
 # members of seed 1616 in moderate turbulence 295 pass against 291 (2 s: 292, 4 s: 293);
 # on the campaign's seed 2026 991 against 982 (landings over 10 ft/s 14 -> 8, the hardest
 # 15.3 -> 12.2 ft/s, bounces 2 -> 0), on 100 members of seed 8 99 against 99.
+# The flare's attitude command never falls below the attitude the flare started at
+# (guidance.flare.pitch_min_entry_deg 0): in moderate turbulence the flare path FLC's rate
+# term answers a quick fall of the sink (a gust's lift) by pushing the nose down, and below
+# 5 ft the hold then kept the command from rising again, so the F-16 flew into the runway
+# under its approach attitude (members 195, 230, 766, 918 and 995 of the campaign's 1000,
+# 1.4-2.2 deg under it, at 10.2-11.3 ft/s; with the floor 7.7-9.4). The approach attitude
+# sinks at the glide's 13-16 ft/s, so the floor leaves the flare all it needs to answer a
+# balloon. On the campaign's 1000 members 994 pass against 991 (landings over 10 ft/s
+# 8 -> 5), on 1000 of seed 8 991 against 989 (9 -> 7), on 300 of seed 1616 in moderate
+# turbulence 297 against 295; a floor 1 deg above the entry attitude 293 of those 300, 2 deg
+# floated (touchdowns past 2700 ft).
 # The rollout brakes with the autobrake (guidance.rollout.autobrake), not the fixed 0.5: at
 # least 8 ft/s^2, and more where that would not stop it 1000 ft before the runway's end.
 # The approach's additive lands it at up to 335 ft/s over the ground, up to 2534 ft past
@@ -66,9 +77,9 @@ extends: landing_jsbsim.yaml
 name: F-16 autoland, certification-style campaign
 description: >
   The F-16's envelope approach: trimmed at 180 KCAS on the glide path, the cg 1500 ft above
-  the runway, wings level on the runway heading; glide path, a sink-rate flare, the throttle
-  retarded from 50 ft, touchdown, rollout on the centreline with the autobrake to a stop;
-  1000 members dispersed over the envelope.
+  the runway, wings level on the runway heading; glide path, a sink-rate flare never under
+  its entry attitude, the throttle retarded from 50 ft, touchdown, rollout on the
+  centreline with the autobrake to a stop; 1000 members dispersed over the envelope.
 initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 180.0, phi_rad: 0.0, psi_rad: 0.0}
 autopilot:
   speed_kcas: 180.0
@@ -78,7 +89,7 @@ autopilot:
   flare:
     pitch: {su: 15.0, s1_e: 15.5, s1_edot: 7.5}
 guidance:
-  flare: {retard_height_ft: 50.0, hold_height_ft: 5.0}
+  flare: {retard_height_ft: 50.0, hold_height_ft: 5.0, pitch_min_entry_deg: 0.0}
   rollout: {autobrake: {decel_fps2: 8.0, stop_margin_ft: 1000.0}}
 environment:
   wind: {headwind_kt: 0.0, crosswind_kt: 0.0, shear: log}
