@@ -10,6 +10,8 @@ limit)."""
 
 from __future__ import annotations
 
+import math
+
 from numba import njit
 
 from autoland.kernel.layout import DECEL_FILTER_S
@@ -19,7 +21,7 @@ from autoland.kernel.layout import DECEL_FILTER_S
 def reset(w) -> None:
     """No ground-speed history, the brakes off."""
     m = w.apm
-    m.vg_prev_fps = float("nan")
+    m.vg_prev_fps = math.nan
     m.decel_fps2 = 0.0
     m.brake_i = 0.0
 
@@ -31,7 +33,7 @@ def target_fps2(decel_fps2, stop_x_ft, x_ft, vg_fps):
     is more; inf past ``stop_x_ft``."""
     left_ft = stop_x_ft - x_ft
     if left_ft <= 0.0:
-        return float("inf")
+        return math.inf
     return max(decel_fps2, vg_fps * vg_fps / (2.0 * left_ft))
 
 
@@ -46,7 +48,7 @@ def command(w) -> float:
     m.vg_prev_fps = s.vg_fps
     top = ap.autobrake_brake_max
     a_cmd = target_fps2(ap.autobrake_decel_fps2, ap.autobrake_stop_x_ft, s.x_ft, s.vg_fps)
-    if a_cmd == float("inf"):
+    if a_cmd == math.inf:
         m.brake_i = top
         return top
     short = a_cmd - m.decel_fps2

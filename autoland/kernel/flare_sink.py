@@ -46,9 +46,8 @@ def command(w):
     m.dtheta_rad = -math.radians(controllers.output(w.ctl[C_FLARE_DEV], e, m.sink_errdot))
     if ap.has_lift != 0.0:
         m.dspoiler = controllers.output(w.ctl[C_FLARE_LIFT], e, m.sink_errdot)
-    ramp_rad = FLARE_FLOOR_RATE_RPS * tf_s
-    floor = max(min(ap.flare_pitch_min_rad, m.theta_ref_rad + ramp_rad),
-                m.theta_ref_rad + min(ap.flare_pitch_min_entry_rad, ramp_rad))
+    level = max(ap.flare_pitch_min_rad, m.theta_ref_rad + ap.flare_pitch_min_entry_rad)
+    floor = min(level, m.theta_ref_rad + FLARE_FLOOR_RATE_RPS * tf_s)
     m.gamma_cmd_rad = math.asin(max(-1.0, min(1.0, hdot_cmd / s.vt_fps)))
     ff = 0.0
     if ap.flare_feedforward != 0.0:
