@@ -277,6 +277,9 @@ def command(w) -> bool:
             _enter_flare(w, s.t_s, CA_FLARE_SINK, s.alpha_rad, True)
     if ap.has_lateral != 0.0 and 0.0 <= ap.decrab_height_ft and s.h_ft <= ap.decrab_height_ft:
         lateral.align(w)
+    if (ap.has_lateral != 0.0 and 0.0 <= ap.decrab_align_height_ft
+            and s.h_ft <= ap.decrab_align_height_ft):
+        lateral.align_heading(w)
     if m.phase > TRACK and ap.flare_sink_law != 0.0:
         if s.vt_fps == 0.0:
             return False

@@ -18,10 +18,12 @@ flare, then the decrab). The decrab holds the runway heading, or, with a sidesli
 sideslip beta_cmd = clamp(psi + beta, +/- limit), psi + beta being the drift angle, so the
 heading comes to the runway's where the drift is inside the limit and the crab that is
 left is the drift less the limit (a real autoland's runway alignment: the roll control must
-hold the slip, wing low, with the localizer's bank). On the ground (:func:`to_ground`)
-the wings are held level and the localizer's output is a heading command for the rudder
-and nose wheel, the yaw FLC's output times ``rollout_rudder_gain`` (Table 1 answers a large
-heading error at zero yaw rate with half its output).
+hold the slip, wing low, with the localizer's bank); below ``decrab_align_height_ft``
+(:func:`align_heading`) the limit is lifted and the rudder holds the runway heading, the
+last seconds too short for the slip to carry the aircraft far downwind. On the ground
+(:func:`to_ground`) the wings are held level and the localizer's output is a heading
+command for the rudder and nose wheel, the yaw FLC's output times ``rollout_rudder_gain``
+(Table 1 answers a large heading error at zero yaw rate with half its output).
 """
 
 from __future__ import annotations
@@ -81,6 +83,17 @@ def align(w) -> None:
     if w.ap.decrab_sideslip_max_rad < math.inf:
         m.decrabbed = 1.0
     else:
+        m.on_heading = 1.0
+        controllers.reset(w.ctl[C_YAW])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def align_heading(w) -> None:
+    """The limited decrab's last seconds: its sideslip limit lifted, the rudder holds the
+    runway heading (in the air; once the limited decrab is on)."""
+    m = w.apm
+    if m.decrabbed != 0.0 and m.lateral_on_ground == 0.0:
+        m.decrabbed = 0.0
         m.on_heading = 1.0
         controllers.reset(w.ctl[C_YAW])
 

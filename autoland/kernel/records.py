@@ -142,6 +142,8 @@ AUTOPILOT = _dtype((
     ("bank_limit_ground_rad", F8, "to this at the runway [rad]"),
     ("decrab_sideslip_max_rad", F8, "the decrab slips at most this much [rad] (inf: it aligns "
      "the heading whatever the sideslip)"),
+    ("decrab_align_height_ft", F8, "below this wheel height the limited decrab aligns the "
+     "heading with the runway whatever the sideslip [ft] (-1: never)"),
     ("has_lift", F8, "sink-rate flare: direct lift, the spoilers modulated by the flare's lift "
      "loop about trim_spoiler (0/1)"),
     ("trim_spoiler", F8, "the spoiler position the plant is trimmed and flies with in the air "

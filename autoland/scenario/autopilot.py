@@ -127,6 +127,24 @@ class LateralConfig(_Strict):
         "sideslip [deg], the crab left over landing with the wheels (a real autoland's "
         "runway alignment, within the roll control's reach); default: it aligns the heading "
         "whatever the sideslip")
+    decrab_align_height_ft: Annotated[float, Field(gt=0.0, le=100.0)] | None = Field(
+        None, description="below this wheel height [ft] the limited decrab's sideslip limit "
+        "is lifted: the rudder aligns the heading with the runway in the last seconds, "
+        "too late for the slip to carry the aircraft far downwind; needs "
+        "decrab_sideslip_max_deg; default: the limit holds to the runway")
+
+    @model_validator(mode="after")
+    def _align_after_a_limited_decrab(self):
+        h = self.decrab_align_height_ft
+        if h is None:
+            return self
+        if self.decrab_sideslip_max_deg is None:
+            raise ValueError(f"decrab_align_height_ft ({h:g} ft) lifts the decrab's sideslip "
+                             "limit: it needs decrab_sideslip_max_deg")
+        if self.decrab_height_ft is not None and h > self.decrab_height_ft:
+            raise ValueError(f"decrab_align_height_ft ({h:g} ft) must not be above "
+                             f"decrab_height_ft ({self.decrab_height_ft:g} ft)")
+        return self
 
 
 class PIDConfig(_Strict):

@@ -231,6 +231,8 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         if lat is not None else 0.0,
         "decrab_sideslip_max_rad": math.radians(lat.decrab_sideslip_max_deg)
         if lat is not None and lat.decrab_sideslip_max_deg is not None else math.inf,
+        "decrab_align_height_ft": lat.decrab_align_height_ft if lat is not None
+        and lat.decrab_align_height_ft is not None else -1.0,
         "rollout_elevator_fade": ro is not None and ro.elevator == "fade",
         "has_lift": ap.flare is not None and ap.flare.lift is not None,
         "trim_spoiler": getattr(plant, "trim_spoiler", 0.0),

@@ -73,19 +73,29 @@
 # autobrake 199 (stopped by 6997 ft); on a 7000-ft runway 132 (67 ran off) against 199
 # (by 6229 ft: the brakes at their stop short of it). On the campaign's 1000: 991 either
 # way, the stops at 4594-8996 ft against 4180-9062.
+# The heading aligned with the runway in the last 6 ft (autopilot.lateral.
+# decrab_align_height_ft, as on the transport's envelope approach): the decrab slips at most
+# 3 deg (landing_jsbsim.yaml), so in a crosswind the F-16 touched down with the drift less
+# 3 deg of crab, up to 9.3 deg on the campaign. From 6 ft the rudder holds the runway
+# heading. On the campaign's 1000 members 994 pass either way (the same six failures), the
+# crab at touchdown 1.61 deg median, 5.62 p99, 9.28 at most -> 1.14, 4.01, 5.81, the worst
+# bank 4.92 -> 3.65 deg (its tail fit P(|bank| > 5) 4.5e-4 -> 2.3e-5); on 1000 of seed 8 991
+# either way (crab p99 6.03 -> 4.09 deg); on 200 of seed 1515 at the 15-kt crosswind limit
+# in moderate turbulence 196 either way (crab p99 7.65 -> 5.45, worst bank 4.26 -> 3.74).
 extends: landing_jsbsim.yaml
 name: F-16 autoland, certification-style campaign
 description: >
   The F-16's envelope approach: trimmed at 180 KCAS on the glide path, the cg 1500 ft above
   the runway, wings level on the runway heading; glide path, a sink-rate flare never under
-  its entry attitude, the throttle retarded from 50 ft, touchdown, rollout on the
-  centreline with the autobrake to a stop; 1000 members dispersed over the envelope.
+  its entry attitude, the throttle retarded from 50 ft, the heading aligned with the runway
+  in the last 6 ft, touchdown, rollout on the centreline with the autobrake to a stop; 1000
+  members dispersed over the envelope.
 initial: {h_ft: 1500.0, gamma_rad: -0.045, vt_fps: null, airspeed_kcas: 180.0, phi_rad: 0.0, psi_rad: 0.0}
 autopilot:
   speed_kcas: 180.0
   flare_elevator_filter_s: 1.0
   vt_cmd_fps: null
-  lateral: {bank_taper_height_ft: 50.0, bank_limit_ground_deg: 1.0}
+  lateral: {bank_taper_height_ft: 50.0, bank_limit_ground_deg: 1.0, decrab_align_height_ft: 6.0}
   flare:
     pitch: {su: 15.0, s1_e: 15.5, s1_edot: 7.5}
 guidance:

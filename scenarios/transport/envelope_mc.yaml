@@ -81,6 +81,19 @@
 # (its range 544-2559, 672-2446, 893-2453 ft); on the campaign's seed 2026 997 against 996
 # (the touchdown point's sd 323 -> 241 ft, 666-2501 ft; its tail fits P(x < 200) 8.7e-5 ->
 # 1.2e-5, P(x > 2700) 1.6e-3 -> 1.5e-5).
+# The heading aligned with the runway in the last 6 ft (autopilot.lateral.
+# decrab_align_height_ft): the 1-deg slip left the drift less a degree of crab at the
+# wheels, up to 12.4 deg on the campaign, and the main gear, rolling along the heading,
+# carried the aircraft across the runway while the rudder took it out (member 774: 16 ft
+# off at touchdown, 31 ft on the rollout). From 6 ft the slip's limit is lifted and the
+# rudder holds the runway heading: the last 1.5-2 s are too short for the slip to carry
+# the aircraft far downwind or the dihedral to roll it. On 200 members of seed 2525 at the
+# 25-kt crosswind limit in moderate turbulence: 200 pass either way, the crab at touchdown
+# 7.65 deg median (13.0 at most) -> 4.69 (9.5), the worst rollout 26.3 -> 17.8 ft off the
+# centreline, the worst bank 2.4 -> 2.7 deg; from 4 ft 5.27 (11.7), 16.1 ft; 8 ft 4.50
+# (8.9), 18.0 ft; 10 ft 4.30, 21.8 ft, banks to 3.7 deg; 15 ft 197 pass (|y| at
+# touchdown to 26 ft), 30 ft 160; a wider slip instead of the alignment, 3 deg from 15 ft
+# or 4 deg from 8 ft: the crab 7.15 and 6.85 deg median, 23.7 and 23.1 ft.
 extends: autoland_jsbsim.yaml
 name: transport autoland, certification-style campaign
 description: >
@@ -88,7 +101,7 @@ description: >
   spoilers out at 0.3 on the glide path (moving with the ailerons: roll spoilers), the cg
   1500 ft above the runway; glide path, a sink-rate flare with direct lift (the spoilers on
   the sink-rate error), the attitude held in the last 4 ft, not under 2.5 deg, throttle
-  retard, touchdown, rollout on the centreline to a stop; 1000 members dispersed over the
+  retard, the heading aligned with the runway in the last 6 ft, touchdown, rollout on the centreline to a stop; 1000 members dispersed over the
   envelope.
 plant: {flaps: 0.7, spoilers: 0.3, roll_spoilers: 0.3}
 initial: {airspeed_kcas: 151.3}
@@ -98,7 +111,7 @@ autopilot:
   flare:
     pitch: {su: 30.0, s1_e: 10.37, s1_edot: 5.0}
     lift:  {su: 0.5, s1_e: 0.286, s1_edot: 0.057}
-  lateral: {decrab_sideslip_max_deg: 1.0}
+  lateral: {decrab_sideslip_max_deg: 1.0, decrab_align_height_ft: 6.0}
 guidance:
   flare: {tau_s: 3.5, aim_ft: 5.25, hold_height_ft: 4.0, hold_pitch_min_deg: 2.5}
 environment:

@@ -26,6 +26,10 @@ STANDARD_DAY = "    environment.isa_dev_c: {uniform: null, choice: [0.0]}\n"
 #: as it was when the flare's choices the flight tests check were made (it is 50 ft now).
 PATH_GAIN_200 = "autopilot: {path_gain_height_ft: 200.0}\n"
 
+#: The envelope approach with the limited decrab's slip held to the runway, as it was when
+#: the lateral choices the flight tests check were made (it aligns the heading from 6 ft now).
+SLIP_TO_THE_RUNWAY = "autopilot:\n  lateral: {decrab_align_height_ft: null}\n"
+
 #: The campaign's dispersions in moderate turbulence only, 500 members of seed 1717: the
 #: members the envelope designs' choices were made on.
 MODERATE_1717 = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"

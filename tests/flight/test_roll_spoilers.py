@@ -108,19 +108,21 @@ def test_without_the_gain_the_spoilers_stay_symmetric():
 
 #: Members of 500 in moderate turbulence (the campaign's dispersions, seed 1717) that failed
 #: the lateral specs with the design less its roll spoilers (offset, bank, rollout; the
-#: ailerons at their 20-deg stop for much of the last 100 ft).
+#: ailerons at their 20-deg stop for much of the last 100 ft), flown as they were chosen:
+#: the slip limited to the runway (with the heading aligned from 6 ft, member 160 lands
+#: inside the lateral specs without roll spoilers too).
 LATERAL = (53, 152, 160, 313, 317)
 
 
 @pytest.fixture(scope="module")
 def members(tmp_path_factory):
-    from flight_variant import MODERATE_1717, campaign_members
+    from flight_variant import MODERATE_1717, SLIP_TO_THE_RUNWAY, campaign_members
 
     from autoland.sim.build import simulate
 
     out = {}
     for i, sc in campaign_members(tmp_path_factory.mktemp("roll_spoilers"), DESIGN,
-                                  MODERATE_1717, LATERAL).items():
+                                  SLIP_TO_THE_RUNWAY + MODERATE_1717, LATERAL).items():
         without = sc.model_copy(update={"plant": sc.plant.model_copy(
             update={"roll_spoilers": None})})
         out[i] = {"with": simulate(sc), "without": simulate(without)}

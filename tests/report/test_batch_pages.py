@@ -240,6 +240,7 @@ def test_each_tail_estimate_names_the_exceedances_and_threshold_it_rests_on():
     inside = 6.0 - float(np.quantile(sink, 0.9))
     assert s.tail.method == "GPD" and s.tail.exceedances == 20
     assert row["tail_basis"] == f"20 of 200 runs over {fmt_num(inside)} inside"
+    assert row["bound"] == "sink_rate \u2264 6"             # as the run page writes it
     count = SpecConfig(name="no bounce", quantity="touchdown.bounces", max=0.0)
     c, = campaign_statistics([{"specs": [{"name": "no bounce", "value": 0.0, "passed": True}]}
                               for _ in range(60)], [count])

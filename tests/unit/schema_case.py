@@ -28,3 +28,11 @@ def refused(tmp_path: Path, text: str) -> ScenarioError:
         load_text(tmp_path, text)
     assert "\n" not in str(err.value)
     return err.value
+
+
+def refused_at(tmp_path: Path, text: str, key: str, line: int, words: str) -> None:
+    """Loading ``text`` is refused in one line naming the file, ``line`` and ``key``, its
+    detail saying ``words``."""
+    e = refused(tmp_path, text)
+    assert (e.key, e.line) == (key, line) and words in e.detail, str(e)
+    assert e.path.endswith("s.yaml"), str(e)

@@ -4,7 +4,7 @@ the command at entry (0), and a value out of its range is a one-line ``ScenarioE
 naming file, line and key."""
 
 import pytest
-from schema_case import kernel_ap, load_text, refused
+from schema_case import kernel_ap, load_text, refused_at
 
 from autoland.scenario.loader import PROJECT_DIR
 
@@ -23,6 +23,5 @@ def test_the_filter_reaches_the_kernel_and_defaults_to_the_entry_command(tmp_pat
 @pytest.mark.parametrize("value, words", [("-0.5", "greater than or equal to 0"),
                                           ("21", "less than or equal to 20")])
 def test_a_filter_out_of_range_is_refused_at_its_line_and_key(tmp_path, value, words):
-    e = refused(tmp_path, BASE.replace("1.5", value))
-    assert e.key == "autopilot.flare_elevator_filter_s" and words in e.detail, str(e)
-    assert e.line == 4 and e.path.endswith("s.yaml")
+    refused_at(tmp_path, BASE.replace("1.5", value), "autopilot.flare_elevator_filter_s", 4,
+               words)

@@ -5,7 +5,7 @@ and a value out of its range is a one-line ``ScenarioError`` naming file, line a
 import math
 
 import pytest
-from schema_case import kernel_ap, load_text, refused
+from schema_case import kernel_ap, load_text, refused_at
 
 from autoland.scenario.loader import PROJECT_DIR
 
@@ -29,6 +29,5 @@ def test_the_floor_reaches_the_kernel_in_radians(tmp_path):
     ("low", "valid number"),
 ])
 def test_a_floor_out_of_range_is_refused_at_its_line(tmp_path, value, words):
-    e = refused(tmp_path, BASE.replace("0.5", value, 1))
-    assert e.key == "guidance.flare.pitch_min_entry_deg" and words in e.detail, str(e)
-    assert e.line == 4 and e.path.endswith("s.yaml")
+    refused_at(tmp_path, BASE.replace("0.5", value, 1), "guidance.flare.pitch_min_entry_deg",
+               4, words)

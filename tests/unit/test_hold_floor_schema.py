@@ -5,7 +5,7 @@ is a one-line ``ScenarioError`` naming file, line and key."""
 import math
 
 import pytest
-from schema_case import kernel_ap, load_text, refused
+from schema_case import kernel_ap, load_text, refused_at
 
 from autoland.scenario.loader import PROJECT_DIR
 
@@ -27,6 +27,4 @@ def test_the_floor_reaches_the_kernel_in_radians(tmp_path):
      "less than or equal to 30"),
 ])
 def test_the_floor_without_the_hold_or_out_of_range_is_refused(tmp_path, old, new, key, words):
-    e = refused(tmp_path, BASE.replace(old, new, 1))
-    assert e.key == key and words in e.detail, str(e)
-    assert e.line == 4 and e.path.endswith("s.yaml")
+    refused_at(tmp_path, BASE.replace(old, new, 1), key, 4, words)
