@@ -39,14 +39,15 @@ def _finite(values) -> np.ndarray:
     return np.array([v for v in values if _number(v)], dtype=float)
 
 
-def _limit_labels(ax, limits, lo: float, hi: float) -> None:
+def _limit_labels(ax, limits, lo: float, hi: float, counts: bool = False) -> None:
     """Each limit's line and its label inside the axes, on the side with room."""
     mid = 0.5 * (lo + hi)
-    for side, limit in limits:
-        ax.axvline(limit, **LIMIT_STYLE)
-        ax.annotate(f"{side} {limit:g}", (limit, 0.98), xycoords=("data", "axes fraction"),
-                    xytext=(-3 if limit > mid else 3, 0), textcoords="offset points",
-                    rotation=90, va="top", ha="right" if limit > mid else "left", fontsize=7,
+    for (side, limit), at in zip(limits, count_limit_lines(limits) if counts else
+                                 [v for _, v in limits], strict=True):
+        ax.axvline(at, **LIMIT_STYLE)
+        ax.annotate(f"{side} {limit:g}", (at, 0.98), xycoords=("data", "axes fraction"),
+                    xytext=(-3 if at > mid else 3, 0), textcoords="offset points",
+                    rotation=90, va="top", ha="right" if at > mid else "left", fontsize=7,
                     color="tab:red")
 
 
@@ -55,6 +56,21 @@ def _span(x: np.ndarray, limits) -> tuple[float, float]:
     lo, hi = (min(pts), max(pts)) if pts else (0.0, 1.0)
     pad = 0.08 * (hi - lo) if hi > lo else max(abs(hi), 1.0) * 0.1
     return lo - pad, hi + pad
+
+
+def count_limit_lines(limits) -> list[float]:
+    """Where a whole-number quantity's limits are drawn: between the last value allowed and
+    the first refused (``max 0``: at 0.5), so no line covers a bar."""
+    return [limit + 0.5 if side == "max" else limit - 0.5 for side, limit in limits]
+
+
+def count_span(x: np.ndarray, limits) -> tuple[float, float]:
+    """The x range of a whole-number quantity's panels: every value and limit, and the
+    first value beyond each limit, half a unit of room either side."""
+    pts = [*np.round(x).tolist(), *(v for _, v in limits)]
+    pts += [v + 1.0 if side == "max" else v - 1.0 for side, v in limits]
+    lo, hi = (min(pts), max(pts)) if pts else (0.0, 1.0)
+    return math.floor(lo) - 0.5, math.ceil(hi) + 0.5
 
 
 def distribution_figure(values, limits: list[tuple[str, float]], label: str, path: Path,
@@ -67,24 +83,27 @@ def distribution_figure(values, limits: list[tuple[str, float]], label: str, pat
     fig = Figure(figsize=(8.0, 3.0), layout="constrained")
     FigureCanvasAgg(fig)
     ax_h, ax_c = fig.subplots(1, 2)
-    lo, hi = _span(x, limits)
-    if x.size and counts:
-        k, n = np.unique(np.round(x).astype(int), return_counts=True)
-        ax_h.bar(k, n, width=0.6, color="tab:blue", alpha=0.8)
-        ax_h.set_xticks(np.arange(math.floor(lo), math.ceil(hi) + 1))
+    lo, hi = count_span(x, limits) if counts else _span(x, limits)
+    if counts:
+        if x.size:
+            k, n = np.unique(np.round(x).astype(int), return_counts=True)
+            ax_h.bar(k, n, width=0.6, color="tab:blue", alpha=0.8)
+        for ax in (ax_h, ax_c):
+            ax.set_xticks(np.arange(math.ceil(lo), math.floor(hi) + 1))
     elif x.size:
         bins = min(40, max(5, int(math.sqrt(x.size))))
         ax_h.hist(x, bins=bins, color="tab:blue", alpha=0.8)
     if x.size:
-        xs = np.sort(x)
-        ax_c.step(xs, np.arange(1, xs.size + 1) / xs.size, where="post", color="tab:blue")
+        xs = np.concatenate(([lo], np.sort(x), [hi]))
+        fs = np.concatenate(([0.0], np.arange(1, x.size + 1) / x.size, [1.0]))
+        ax_c.step(xs, fs, where="post", color="tab:blue")
     for ax in (ax_h, ax_c):
         ax.set_xlim(lo, hi)
         if not counts:
             ax.xaxis.set_major_locator(MaxNLocator(6))
-    _limit_labels(ax_h, limits, lo, hi)
-    for _, limit in limits:
-        ax_c.axvline(limit, **LIMIT_STYLE)
+    _limit_labels(ax_h, limits, lo, hi, counts)
+    for at in count_limit_lines(limits) if counts else [v for _, v in limits]:
+        ax_c.axvline(at, **LIMIT_STYLE)
     ax_h.set_ylabel("runs")
     ax_c.set_ylabel("fraction of runs <= x")
     ax_c.set_ylim(0.0, 1.02)
