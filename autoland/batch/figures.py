@@ -39,11 +39,11 @@ def _finite(values) -> np.ndarray:
     return np.array([v for v in values if _number(v)], dtype=float)
 
 
-def _limit_labels(ax, limits, lo: float, hi: float, counts: bool = False) -> None:
-    """Each limit's line and its label inside the axes, on the side with room."""
+def _limit_labels(ax, limits, lines, lo: float, hi: float) -> None:
+    """Each limit's line (drawn at ``lines``) and its label inside the axes, on the side
+    with room."""
     mid = 0.5 * (lo + hi)
-    for (side, limit), at in zip(limits, count_limit_lines(limits) if counts else
-                                 [v for _, v in limits], strict=True):
+    for (side, limit), at in zip(limits, lines, strict=True):
         ax.axvline(at, **LIMIT_STYLE)
         ax.annotate(f"{side} {limit:g}", (at, 0.98), xycoords=("data", "axes fraction"),
                     xytext=(-3 if at > mid else 3, 0), textcoords="offset points",
@@ -101,8 +101,9 @@ def distribution_figure(values, limits: list[tuple[str, float]], label: str, pat
         ax.set_xlim(lo, hi)
         if not counts:
             ax.xaxis.set_major_locator(MaxNLocator(6))
-    _limit_labels(ax_h, limits, lo, hi, counts)
-    for at in count_limit_lines(limits) if counts else [v for _, v in limits]:
+    lines = count_limit_lines(limits) if counts else [v for _, v in limits]
+    _limit_labels(ax_h, limits, lines, lo, hi)
+    for at in lines:
         ax_c.axvline(at, **LIMIT_STYLE)
     ax_h.set_ylabel("runs")
     ax_c.set_ylabel("fraction of runs <= x")

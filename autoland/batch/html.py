@@ -71,7 +71,7 @@ def stats_rows(stats: list[SideStats]) -> tuple[list[dict], list[str]]:
             notes.append(text)
         rows.append({
             "name": s.name, "quantity": s.quantity, "unit": unit_of(s.quantity),
-            "bound": s.bound.replace("<=", "\u2264").replace(">=", "\u2265"),
+            "bound": s.bound_with("\u2264", "\u2265"),
             "runs": s.runs, "n": s.n, "mean": fmt_num(s.mean),
             "std": fmt_num(s.std),
             "percentiles": [fmt_num(s.percentiles.get(p)) for p in PERCENTILES],

@@ -193,10 +193,15 @@ class SideStats:
     def bound(self) -> str:
         """The side as text, its quantity by name: ``sink_rate <= 6``, ``x >= 200``,
         ``|y| <= 27``."""
+        return self.bound_with()
+
+    def bound_with(self, le: str = "<=", ge: str = ">=") -> str:
+        """:attr:`bound` with the signs ``le`` and ``ge`` (a page's ``\u2264``, ``\u2265``)."""
+        sym = {"fmt": "{:g}".format, "le": le, "ge": ge}
         if self.absolute:
-            return bound_text(self.quantity, abs_max=self.limit, fmt="{:g}".format)
+            return bound_text(self.quantity, abs_max=self.limit, **sym)
         lo, hi = (None, self.limit) if self.side == "max" else (self.limit, None)
-        return bound_text(self.quantity, lo, hi, fmt="{:g}".format)
+        return bound_text(self.quantity, lo, hi, **sym)
 
 
 def sides_of(spec) -> list[tuple[str, float]]:

@@ -64,14 +64,21 @@ def reset(w) -> None:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _hold_heading(w) -> None:
+    """From now on the rudder holds the heading command, its FLC started afresh."""
+    m = w.apm
+    m.on_heading = 1.0
+    m.decrabbed = 0.0
+    controllers.reset(w.ctl[C_YAW])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def to_ground(w) -> None:
     """Rollout: wings level; the localizer steers by heading."""
     m = w.apm
     if m.lateral_on_ground == 0.0:
         m.lateral_on_ground = 1.0
-        m.on_heading = 1.0
-        m.decrabbed = 0.0
-        controllers.reset(w.ctl[C_YAW])
+        _hold_heading(w)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -83,8 +90,7 @@ def align(w) -> None:
     if w.ap.decrab_sideslip_max_rad < math.inf:
         m.decrabbed = 1.0
     else:
-        m.on_heading = 1.0
-        controllers.reset(w.ctl[C_YAW])
+        _hold_heading(w)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -93,9 +99,7 @@ def align_heading(w) -> None:
     runway heading (in the air; once the limited decrab is on)."""
     m = w.apm
     if m.decrabbed != 0.0 and m.lateral_on_ground == 0.0:
-        m.decrabbed = 0.0
-        m.on_heading = 1.0
-        controllers.reset(w.ctl[C_YAW])
+        _hold_heading(w)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
