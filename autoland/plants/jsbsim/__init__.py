@@ -1,6 +1,7 @@
-"""JSBSim aircraft as plants of the closed loop: loading (:mod:`.loading`), placing and
-trimming (:mod:`.initial`), contacts (:mod:`.contacts`), the binding to the compiled loop
-(:mod:`.binding`, :mod:`.nodes`), the plant (:mod:`.plant`); the models' files
+"""JSBSim aircraft as plants of the closed loop: loading (:mod:`.loading`), configuring
+(:mod:`.configuring`), placing and trimming (:mod:`.starting`, :mod:`.initial`), contacts
+(:mod:`.contacts`), the binding to the compiled loop (:mod:`.binding`, :mod:`.nodes`), the
+plant (:mod:`.plant`); the models' files
 (:mod:`.files`), profiles (:mod:`.profiles`), properties (:mod:`.properties`),
 linearizations (:mod:`.linearize`) and ground geometry (:mod:`.geometry`).
 

@@ -118,6 +118,32 @@ def bind_contacts(j, contacts) -> None:
     j.reach_ft = contacts.reach_ft
 
 
+def bind_aircraft(r, n_engines: int, has_spoiler: bool, profile, frame, flown_runway,
+                  contacts, environment: Environment, dt_s: float,
+                  elevator_limits_deg: tuple[float, float], elevator_tau_s: float,
+                  elevator_rate_limit_dps: float) -> None:
+    """A (reset) aircraft into record ``r`` (``w[0]``): the plant's kind, its engines
+    and spoilers, throttle scale, runway frame (on ``flown_runway``), surfaces, contacts
+    and air, brakes off and no structure touched; the elevator servo (travel in deg, lag
+    in s, rate limit in deg/s) and the frame's ``dt_s`` (s)."""
+    j = r.jsb
+    r.loop.plant = L.PLANT_JSBSIM
+    j.n_engines = n_engines
+    j.has_spoiler = 1.0 if has_spoiler else 0.0
+    j.throttle_scale = profile.throttle_pos_scale
+    bind_frame(j, frame, flown_runway)
+    bind_surfaces(j, profile)
+    bind_contacts(j, contacts)
+    bind_air(j, environment, dt_s)
+    j.braking = 0.0
+    j.touched[:] = 0.0
+    sv = r.servo
+    sv.elevator_lo_deg, sv.elevator_hi_deg = elevator_limits_deg
+    sv.elevator_tau_s = elevator_tau_s
+    sv.elevator_rate_limit_dps = elevator_rate_limit_dps
+    r.loop.dt_s = dt_s
+
+
 class PythonAccess:
     """Reads and writes the slots through JSBSim's Python binding, where the kernel cannot
     (``w.jsb.direct`` is 0)."""
