@@ -273,7 +273,7 @@ def command(w) -> bool:
         if ap.has_flare != 0.0 and s.h_ft <= ap.flare_h0_ft:
             _enter_flare(w, s.t_s, CA_FLARE_HEIGHT, s.alpha_rad, True)
         elif (ap.has_flare != 0.0 and s.h_ft <= ap.flare_early_max_ft
-              and s.hdot_fps <= flare_law.rate_fps(s.h_ft, ap.flare_tau_s, ap.flare_aim_ft)):
+              and s.hdot_fps <= flare_law.rate_fps(s.h_ft, flare_sink.tau_s(w), ap.flare_aim_ft)):
             _enter_flare(w, s.t_s, CA_FLARE_SINK, s.alpha_rad, True)
     if ap.has_lateral != 0.0 and 0.0 <= ap.decrab_height_ft and s.h_ft <= ap.decrab_height_ft:
         lateral.align(w)

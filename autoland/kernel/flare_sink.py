@@ -1,6 +1,8 @@
 """The sink-rate flare of the paper's autopilot (beyond the paper's height-tracking flare):
 the path loop turns the sink-rate error into an attitude increment, the pitch FLC holds it;
-with direct lift, the lift loop moves the spoilers on the same error."""
+with direct lift, the lift loop moves the spoilers on the same error. With a reference
+ground speed the law's time constant is scaled by it over the ground speed (:func:`tau_s`):
+one exponential over the ground, dh/dx = -(h + aim)/(tau V_ref)."""
 
 from __future__ import annotations
 
@@ -15,8 +17,19 @@ from autoland.kernel.layout import (
     C_FLARE_LIFT,
     C_FLARE_PITCH,
     FLARE_FLOOR_RATE_RPS,
+    FLARE_VG_MIN_FPS,
     SINK_RATE_FILTER_S,
 )
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def tau_s(w) -> float:
+    """The law's time constant now (s): ``flare_tau_s``, or with a reference ground speed
+    that times V_ref / V_g, the ground speed's (a flare of one length over the ground)."""
+    ap, s = w.ap, w.cur
+    if ap.flare_vg_ref_fps > 0.0 and s.vg_fps > FLARE_VG_MIN_FPS:
+        return ap.flare_tau_s * ap.flare_vg_ref_fps / s.vg_fps
+    return ap.flare_tau_s
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -31,8 +44,9 @@ def command(w):
     telemetry's law height."""
     s, ap, m = w.cur, w.ap, w.apm
     tf_s = s.t_s - m.t_flare_s
-    m.h_cmd_ft = flare_law.height_ft(ap.flare_h0_ft, ap.flare_tau_s, ap.flare_aim_ft, tf_s)
-    hdot_cmd = flare_law.rate_fps(s.h_ft, ap.flare_tau_s, ap.flare_aim_ft)
+    tau = tau_s(w)
+    m.h_cmd_ft = flare_law.height_ft(ap.flare_h0_ft, tau, ap.flare_aim_ft, tf_s)
+    hdot_cmd = flare_law.rate_fps(s.h_ft, tau, ap.flare_aim_ft)
     e = hdot_cmd - s.hdot_fps
     if m.theta_ref_rad != m.theta_ref_rad:
         m.theta_ref_rad = s.theta_rad          # a run that starts in the flare

@@ -139,6 +139,9 @@ SINK_RATE_FILTER_S = 0.1
 #: The sink-rate flare's attitude floor rises from the entry attitude at this rate [rad/s]
 #: to its level (2 deg/s: a flare's pitch rate), so that it never steps the command.
 FLARE_FLOOR_RATE_RPS = 0.0349
+#: The sink-rate flare's time constant is scaled by the ground speed only above this
+#: [ft/s] (a plant that gives none, or no speed over the ground, keeps tau_s).
+FLARE_VG_MIN_FPS = 1.0
 #: The sideslip's rate for the rudder's PD (yaw mode crab): the same first-order filter on
 #: the frame-to-frame difference, which turbulence would otherwise turn into a rudder that
 #: beats between its stops.

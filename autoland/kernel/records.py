@@ -115,6 +115,9 @@ AUTOPILOT = _dtype((
     ("flare_pitch_min_entry_rad", F8, "sink-rate flare: the attitude command's floor "
      "relative to the attitude at entry [rad] (-inf: none)"),
     ("flare_pitch_max_rad", F8, "its ceiling [rad] (inf: none)"),
+    ("flare_vg_ref_fps", F8, "sink-rate flare: the ground speed at which flare_tau_s holds "
+     "[ft/s]; at ground speed V_g the law's constant is flare_tau_s times this over V_g "
+     "(-1: flare_tau_s at every speed)"),
     ("flare_hold_height_ft", F8, "sink-rate flare: below this wheel height the attitude "
      "command rises no more [ft] (-1: never)"),
     ("flare_hold_pitch_min_rad", F8, "sink-rate flare: below the hold height the "

@@ -126,6 +126,13 @@ class FlareConfig(_Strict):
         "never flies below the approach attitude, so the path loop's rate term, answering a "
         "quick fall of the sink in a gust, cannot push the nose under it near the runway; "
         "default none")
+    ground_speed_ref_kt: Annotated[float, Field(gt=50.0, le=300.0)] | None = Field(
+        None, description="law sink_rate: the ground speed [kt] at which tau_s holds; at "
+        "ground speed V_g the law's time constant is tau_s V_ref / V_g, so the flare is one "
+        "exponential over the ground, dh/dx = -(h + aim)/(tau_s V_ref), the early entry's "
+        "test with it: where the wheels meet the runway moves little with the wind, the "
+        "runway's elevation or the temperature (beyond the paper); default: tau_s at every "
+        "speed")
     hold_height_ft: Annotated[float, Field(gt=0.0, le=20.0)] | None = Field(
         None, description="law sink_rate: below this wheel height the attitude command "
         "rises no more, so the wheels meet the runway without a pitch rate that raises the "
@@ -153,6 +160,13 @@ class FlareConfig(_Strict):
         None, description="in the retard, once the airspeed is this far below the command "
         "[kt], the velocity FLC's throttle is kept where it asks for more (a speed floor: "
         "the lift is not lost to a tailwind gust or a shear); default: none")
+
+    @model_validator(mode="after")
+    def _ground_speed_needs_the_sink_law(self):
+        if self.ground_speed_ref_kt is not None and self.law != "sink_rate":
+            raise ValueError("ground_speed_ref_kt scales the sink_rate law's time constant: "
+                             "give law: sink_rate")
+        return self
 
     @model_validator(mode="after")
     def _hold_floor_needs_the_hold(self):

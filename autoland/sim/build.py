@@ -211,6 +211,8 @@ def build_autopilot(sc: Scenario, plant, su_scale: dict[str, float] | None = Non
         "flare_feedforward": fl is not None and fl.feedforward,
         "flare_hold_pitch_min_rad": math.radians(fl.hold_pitch_min_deg) if fl is not None
         and fl.hold_pitch_min_deg is not None else -math.inf,
+        "flare_vg_ref_fps": fl.ground_speed_ref_kt * KT_TO_FPS if fl is not None
+        and fl.ground_speed_ref_kt is not None else -1.0,
         "flare_hold_height_ft": fl.hold_height_ft if fl is not None
         and fl.hold_height_ft is not None else -1.0,
         "retard_height_ft": fl.retard_height_ft if fl is not None

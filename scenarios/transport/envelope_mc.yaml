@@ -94,15 +94,24 @@
 # (8.9), 18.0 ft; 10 ft 4.30, 21.8 ft, banks to 3.7 deg; 15 ft 197 pass (|y| at
 # touchdown to 26 ft), 30 ft 160; a wider slip instead of the alignment, 3 deg from 15 ft
 # or 4 deg from 8 ft: the crab 7.15 and 6.85 deg median, 23.7 and 23.1 ft.
+# The flare of one length over the ground (guidance.flare.ground_speed_ref_kt 145): the
+# exponential in time floated about V_g tau, so the touchdown point moved -14.7 ft per kt of
+# headwind, +28 ft per 1000 ft of elevation, +3.3 ft per C (a 10-kt tailwind at 5000 ft,
+# ISA+35, the highest mass: 2 of 200 past 2700 ft, seed 4242). Scaled by V_ref / V_g the law
+# is one exponential over the ground: -2.2 ft/kt, +2, +0.1; on the campaign 998 either way
+# (its sd 241 -> 161 ft, 665-2506 -> 682-2231 ft; P(x > 2700) 2.4e-5 -> 2e-20, P(x < 200)
+# 3.4e-5 -> 1.1e-5; the paper's target 317 -> 356), on seed 8 999 against 996; at that
+# corner 197 either way, its two long landings two hard ones at the elevator's stop.
 extends: autoland_jsbsim.yaml
 name: transport autoland, certification-style campaign
 description: >
   The transport's envelope approach: trimmed at 151.3 KCAS with the flaps at 0.7 and the
   spoilers out at 0.3 on the glide path (moving with the ailerons: roll spoilers), the cg
   1500 ft above the runway; glide path, a sink-rate flare with direct lift (the spoilers on
-  the sink-rate error), the attitude held in the last 4 ft, not under 2.5 deg, throttle
-  retard, the heading aligned with the runway in the last 6 ft, touchdown, rollout on the centreline to a stop; 1000 members dispersed over the
-  envelope.
+  the sink-rate error) of one length over the ground (its time constant scaled by the
+  ground speed), the attitude held in the last 4 ft, not under 2.5 deg, throttle retard,
+  the heading aligned with the runway in the last 6 ft, touchdown, rollout on the
+  centreline to a stop; 1000 members dispersed over the envelope.
 plant: {flaps: 0.7, spoilers: 0.3, roll_spoilers: 0.3}
 initial: {airspeed_kcas: 151.3}
 autopilot:
@@ -113,7 +122,8 @@ autopilot:
     lift:  {su: 0.5, s1_e: 0.286, s1_edot: 0.057}
   lateral: {decrab_sideslip_max_deg: 1.0, decrab_align_height_ft: 6.0}
 guidance:
-  flare: {tau_s: 3.5, aim_ft: 5.25, hold_height_ft: 4.0, hold_pitch_min_deg: 2.5}
+  flare: {tau_s: 3.5, aim_ft: 5.25, ground_speed_ref_kt: 145.0, hold_height_ft: 4.0,
+         hold_pitch_min_deg: 2.5}
 environment:
   wind: {headwind_kt: 0.0, crosswind_kt: 0.0, shear: log}
   turbulence: {model: dryden, severity: light}

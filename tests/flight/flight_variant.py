@@ -30,6 +30,11 @@ PATH_GAIN_200 = "autopilot: {path_gain_height_ft: 200.0}\n"
 #: the lateral choices the flight tests check were made (it aligns the heading from 6 ft now).
 SLIP_TO_THE_RUNWAY = "autopilot:\n  lateral: {decrab_align_height_ft: null}\n"
 
+#: The transport's envelope flare with one time constant at every ground speed, as it was
+#: when the flare's choices the flight tests check were made (it is one length over the
+#: ground now: guidance.flare.ground_speed_ref_kt).
+TIME_FLARE = "guidance:\n  flare: {ground_speed_ref_kt: null}\n"
+
 #: The campaign's dispersions in moderate turbulence only, 500 members of seed 1717: the
 #: members the envelope designs' choices were made on.
 MODERATE_1717 = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"

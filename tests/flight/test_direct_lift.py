@@ -21,6 +21,7 @@ import pytest
 from flight_variant import PATH_GAIN_200, STANDARD_DAY, fly_variant
 
 from autoland.batch.montecarlo import load_campaign
+from autoland.environment import KT_TO_FPS
 from autoland.fuzzy import FuzzyPD
 from autoland.kernel.layout import SINK_RATE_FILTER_S
 from autoland.plots.flare import flare_figures
@@ -76,7 +77,9 @@ def test_in_the_flare_the_spoilers_are_the_bias_plus_table_1_on_the_sink_rate_er
     flare = ts[ts.phase == "flare"]
     data = sc.scenario_data
     law, cfg = data["guidance"]["flare"], data["autopilot"]["flare"]["lift"]
-    e = -(flare.h_ft.to_numpy() + law["aim_ft"]) / law["tau_s"] - flare.hdot_fps.to_numpy()
+    # the law's constant at the logged ground speed (guidance.flare.ground_speed_ref_kt)
+    tau_s = law["tau_s"] * law["ground_speed_ref_kt"] * KT_TO_FPS / flare.vg_fps.to_numpy()
+    e = -(flare.h_ft.to_numpy() + law["aim_ft"]) / tau_s - flare.hdot_fps.to_numpy()
     dt = data["sim"]["dt_s"]
     edot = np.zeros_like(e)
     for k in range(1, len(e)):
@@ -101,7 +104,8 @@ def _touchdown_sinks(design_text: str, tmp_path) -> list[float]:
 
 
 def test_the_campaigns_hardest_landings_without_it_land_at_most_70_percent_as_hard(tmp_path):
-    before = (NO_SPOILERS + "guidance:\n  flare: {tau_s: 4.5, aim_ft: 6.75, pitch_min_deg: null}\n"
+    before = (NO_SPOILERS + "guidance:\n  flare: {tau_s: 4.5, aim_ft: 6.75, pitch_min_deg: null,"
+              " ground_speed_ref_kt: null}\n"
               "autopilot:\n  flare: {lift: null, pitch: {s1_edot: 7.5}}\n"
               "  lateral: {decrab_sideslip_max_deg: 2.5}\n")
     without = _touchdown_sinks(before, tmp_path)

@@ -29,7 +29,8 @@ def _design(aircraft: str):
 
 def _member(tmp_path, aircraft: str, floor: str):
     member = CASES[aircraft][1]
-    body = f"guidance:\n  flare: {{pitch_min_entry_deg: {floor}}}\n"
+    # the transport's member as it was chosen: its flare one time constant at every speed
+    body = f"guidance:\n  flare: {{pitch_min_entry_deg: {floor}, ground_speed_ref_kt: null}}\n"
     sc = campaign_members(tmp_path, _design(aircraft), body, [member])[member]
     run = simulate(sc)
     assert run.status == "ok", run.reason

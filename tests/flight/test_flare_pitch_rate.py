@@ -18,7 +18,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from flight_variant import MODERATE_1717, PATH_GAIN_200, STANDARD_DAY, campaign_members
+from flight_variant import (
+    MODERATE_1717,
+    PATH_GAIN_200,
+    STANDARD_DAY,
+    TIME_FLARE,
+    campaign_members,
+)
 from scipy.optimize import brentq
 
 from autoland.fuzzy import FuzzyPD
@@ -64,7 +70,8 @@ def members(tmp_path_factory):
 
     out = {}
     for i, sc in campaign_members(tmp_path_factory.mktemp("flare_pitch"), DESIGN,
-                                  PATH_GAIN_200 + MODERATE_1717, (*HARD, NOSE_LOW)).items():
+                                  PATH_GAIN_200 + TIME_FLARE + MODERATE_1717,
+                                  (*HARD, NOSE_LOW)).items():
         ap, fl = sc.autopilot, sc.guidance.flare
         former = ap.flare.model_copy(update={"pitch": ap.flare.pitch.model_copy(
             update={"s1_edot": 7.5})})
