@@ -27,6 +27,7 @@ import json
 import math
 import os
 import re
+import secrets
 import stat
 import tempfile
 from collections.abc import Callable, Iterable
@@ -247,6 +248,11 @@ def write_json(path: Path, data) -> Path:
     return atomic_write(Path(path), lambda p: p.write_text(text, encoding="utf-8"))
 
 
+def _hidden_name_beside(path: Path) -> Path:
+    """A hidden name beside ``path`` for its temporary file (a random part, its suffix)."""
+    return path.parent / f".{path.name[:48]}.{secrets.token_hex(4)}{path.suffix[:16]}"
+
+
 def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     """Call ``write(tmp_path)`` and move the result to ``path`` in one step.
 
@@ -257,9 +263,17 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     tmp = None
     try:
         make_dirs(path.parent)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name[:48]}.", suffix=path.suffix[:16],
-                                   dir=path.parent)
-        os.close(fd)
+        for _ in range(100):
+            # the name is held before the file exists: a Ctrl-C between the two still
+            # leaves it to the cleanup below (tempfile.mkstemp names it only after)
+            tmp = _hidden_name_beside(path)
+            try:
+                os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+                break
+            except FileExistsError:
+                tmp = None
+        else:
+            raise FileExistsError(f"no free temporary name beside {path.name}")
         write(Path(tmp))
         os.chmod(tmp, 0o644)
         check_replaceable(path)

@@ -99,6 +99,25 @@ def test_a_write_that_fails_is_one_output_error_and_leaves_the_old_file(tmp_path
         atomic_write(tmp_path / "file" / "x.csv", lambda p: p.write_text("x"))
 
 
+def test_a_ctrl_c_just_after_the_temporary_file_is_made_leaves_no_file(tmp_path, monkeypatch):
+    # the interrupt lands when the file exists and Python has not yet returned from the
+    # call that made it (a batch stopped with Ctrl-C once left .scenario.json.*.json so)
+    target = tmp_path / "scenario.json"
+    target.write_text("old")
+    real_open = os.open
+
+    def interrupted_open(path, flags, *args, **kwargs):
+        fd = real_open(path, flags, *args, **kwargs)
+        os.close(fd)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(os, "open", interrupted_open)
+    with pytest.raises(KeyboardInterrupt):
+        atomic_write(target, lambda p: p.write_text("new"))
+    monkeypatch.undo()
+    assert os.listdir(tmp_path) == ["scenario.json"] and target.read_text() == "old"
+
+
 def test_the_writability_probes_name_the_option_and_the_reason(tmp_path):
     assert check_writable_dir(tmp_path / "new" / "out", "--out").is_dir()
     assert os.listdir(tmp_path / "new" / "out") == []          # the probe is gone
