@@ -23,7 +23,8 @@
 # Direct lift in the flare (autopilot.flare.lift, beyond the paper): trimmed with the spoilers
 # out at 0.2 (plant.spoilers), and in the sink-rate flare a Table 1 FLC on the flare's
 # sink-rate error and its rate moves them about it (S_u 0.5 of spoiler, S1_e 0.286 per ft/s,
-# S1_edot 0.057: 0.2 of spoiler per ft/s about the origin), a lift that answers a gust within
+# S1_edot 0.057, 0.228 now, below: 0.2 of spoiler per ft/s about the origin), a lift that
+# answers a gust within
 # the spoilers' travel where the attitude takes 1.5 s; with the sink held that closely, the
 # shorter flare law tau 3.5 s aiming 5.25 ft below the runway (the same 1.5 ft/s at
 # touchdown; it was 4.5 s and 6.75 ft). On the 200 members of seed 1616 in moderate
@@ -102,6 +103,17 @@
 # (its sd 241 -> 161 ft, 665-2506 -> 682-2231 ft; P(x > 2700) 2.4e-5 -> 2e-20, P(x < 200)
 # 3.4e-5 -> 1.1e-5; the paper's target 317 -> 356), on seed 8 999 against 996; at that
 # corner 197 either way, its two long landings two hard ones at the elevator's stop.
+# The lift FLC's rate scaling S1_edot 0.228 per ft/s^2 (it was 0.057, chosen with the
+# error's on 200 members): its second input, the sink-rate error's rate low-passed over
+# 0.1 s, is -h_ddot while the law's own rate changes slowly, the vertical acceleration a
+# gust gives while it acts, where the error shows it only as it integrates; near the runway
+# the vertical turbulence has its scale length at the height (gusts of V/h, over 20 rad/s),
+# too fast for the attitude. Chosen on the campaign's seed 2026: P(sink > 6) 1.4e-3 ->
+# 6.4e-10, the hardest landing 8.24 -> 4.68 ft/s (member 553, the downdraft at 13 ft: 4.52),
+# the sink 2.31 +/- 0.68 -> 2.15 +/- 0.57 ft/s, 998 -> 999 pass (twice the scaling: 997, 3.8e-5;
+# three times 998, 4.8e-6; five 998, 5.4e-5; seven 999, 1.4e-4); judged on seed 8: 999 either
+# way, P(sink > 6) 1.1e-4 -> 4e-8 (its bounce gone, a bank of 5.09 deg at touchdown new,
+# member 474: 4.29 before).
 extends: autoland_jsbsim.yaml
 name: transport autoland, certification-style campaign
 description: >
@@ -119,7 +131,7 @@ autopilot:
   path_gain_height_ft: 50.0
   flare:
     pitch: {su: 30.0, s1_e: 10.37, s1_edot: 5.0}
-    lift:  {su: 0.5, s1_e: 0.286, s1_edot: 0.057}
+    lift:  {su: 0.5, s1_e: 0.286, s1_edot: 0.228}
   lateral: {decrab_sideslip_max_deg: 1.0, decrab_align_height_ft: 6.0}
 guidance:
   flare: {tau_s: 3.5, aim_ft: 5.25, ground_speed_ref_kt: 145.0, hold_height_ft: 4.0,

@@ -19,7 +19,7 @@ autopilot:
     flare:
       pitch: {kp: -435.5, ki: 0.0, kd: -210.0, u_max: 26.0}
       deviation: {kp: -1.229, ki: -0.4299, kd: -0.6867, u_max: 6.135}
-      lift: {kp: -0.2002, ki: 0.0, kd: -0.0399, u_max: 0.4333}
+      lift: {kp: -0.2002, ki: 0.0, kd: -0.1596, u_max: 0.4333}
     speed: {kp: -0.03994, ki: -0.002, kd: -0.126, u_max: 0.78}
     lateral:
       bank: {kp: -1890.0, ki: -100.0, kd: -567.0, u_max: 39.0}

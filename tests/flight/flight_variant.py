@@ -35,6 +35,20 @@ SLIP_TO_THE_RUNWAY = "autopilot:\n  lateral: {decrab_align_height_ft: null}\n"
 #: ground now: guidance.flare.ground_speed_ref_kt).
 TIME_FLARE = "guidance:\n  flare: {ground_speed_ref_kt: null}\n"
 
+#: The transport's envelope lift FLC's rate scaling [per ft/s^2] as it was when the flare's
+#: choices the flight tests check were made (it is 0.228 now: tests/flight/test_lift_rate.py).
+LIFT_RATE_AS_CHOSEN = 0.057
+
+
+def lift_as_chosen(sc):
+    """The transport envelope scenario ``sc`` with its lift FLC's rate scaling as it was
+    when the flare's choices were made (``LIFT_RATE_AS_CHOSEN``)."""
+    ap = sc.autopilot
+    lift = ap.flare.lift.model_copy(update={"s1_edot": LIFT_RATE_AS_CHOSEN})
+    flare = ap.flare.model_copy(update={"lift": lift})
+    return sc.model_copy(update={"autopilot": ap.model_copy(update={"flare": flare})})
+
+
 #: The campaign's dispersions in moderate turbulence only, 500 members of seed 1717: the
 #: members the envelope designs' choices were made on.
 MODERATE_1717 = ("monte_carlo:\n  runs: 500\n  seed: 1717\n  dispersions:\n"

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 import pytest
-from flight_variant import campaign_members
+from flight_variant import campaign_members, lift_as_chosen
 
 from autoland.scenario import load_scenario
 from autoland.scenario.loader import PROJECT_DIR as ROOT
@@ -32,6 +32,8 @@ def _member(tmp_path, aircraft: str, floor: str):
     # the transport's member as it was chosen: its flare one time constant at every speed
     body = f"guidance:\n  flare: {{pitch_min_entry_deg: {floor}, ground_speed_ref_kt: null}}\n"
     sc = campaign_members(tmp_path, _design(aircraft), body, [member])[member]
+    if aircraft == "transport":
+        sc = lift_as_chosen(sc)        # and its direct lift's rate scaling as it was
     run = simulate(sc)
     assert run.status == "ok", run.reason
     return run
@@ -87,6 +89,6 @@ def test_on_the_transport_the_floor_lengthens_a_float(tmp_path):
     for floor in ("0.0", "null"):
         flare = f"guidance:\n  flare: {{pitch_min_entry_deg: {floor}}}\n"
         sc = campaign_members(tmp_path, _design("transport"), flare + body, [61])[61]
-        x_ft[floor] = simulate(sc).touchdown["x_ft"]
+        x_ft[floor] = simulate(lift_as_chosen(sc)).touchdown["x_ft"]
     assert x_ft["null"] < 2600.0, x_ft                      # measured 2692 with the floor
     assert x_ft["0.0"] > x_ft["null"] + 100.0, x_ft

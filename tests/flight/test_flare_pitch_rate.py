@@ -24,6 +24,7 @@ from flight_variant import (
     STANDARD_DAY,
     TIME_FLARE,
     campaign_members,
+    lift_as_chosen,
 )
 from scipy.optimize import brentq
 
@@ -72,6 +73,7 @@ def members(tmp_path_factory):
     for i, sc in campaign_members(tmp_path_factory.mktemp("flare_pitch"), DESIGN,
                                   PATH_GAIN_200 + TIME_FLARE + MODERATE_1717,
                                   (*HARD, NOSE_LOW)).items():
+        sc = lift_as_chosen(sc)
         ap, fl = sc.autopilot, sc.guidance.flare
         former = ap.flare.model_copy(update={"pitch": ap.flare.pitch.model_copy(
             update={"s1_edot": 7.5})})
